@@ -57,6 +57,21 @@ TEST(Atmosphere, BelowRangeThrowsOutOfRangeNamingModelAndRange) {
   EXPECT_THROW((void)atm.at(-6000.0), std::out_of_range);
 }
 
+TEST(Atmosphere, IdealGasSpeedOfSoundIsTheStandardsFormula) {
+  // US76 sea level: a0 = sqrt(1.4 x 8314.32 x 288.15 / 28.9644) = 340.294 m/s (NOAA-S/T
+  // 76-1562, table I, printed to 6 digits).
+  EXPECT_NEAR(ideal_gas_speed_of_sound_m_s(288.15, 28.9644), 340.294, 0.0005);
+  // Above 86 km the mean molecular weight falls: at 16 kg/kmol the speed scales as 1/sqrt(M).
+  EXPECT_NEAR(ideal_gas_speed_of_sound_m_s(288.15, 16.0) /
+                  ideal_gas_speed_of_sound_m_s(288.15, 28.9644),
+              std::sqrt(28.9644 / 16.0), 1e-14);
+  EXPECT_TRUE(std::isnan(ideal_gas_speed_of_sound_m_s(0.0, 28.9644)));
+  EXPECT_TRUE(std::isnan(ideal_gas_speed_of_sound_m_s(288.15, std::nan(""))));
+  // Every model uses it.
+  EXPECT_EQ(ExponentialAtmosphere(1.225, 7200.0, 250.0).at(0.0).speed_of_sound_m_s,
+            ideal_gas_speed_of_sound_m_s(250.0, 28.9644));
+}
+
 TEST(Atmosphere, NanAltitudeIsANumericalError) {
   const ExponentialAtmosphere atm(1.225, 7200.0);
   EXPECT_THROW((void)atm.at(std::nan("")), NumericalError);

@@ -68,5 +68,16 @@ TEST(TableWind, InterpolatesNorthAndEastComponents) {
   EXPECT_THROW(TableWind({0.0, 1.0}, {1.0, -2.0}, {0.0, 0.0}), InputError);
 }
 
+TEST(Wind, RateAlongThePathIsTheAltitudeGradientTimesTheClimbRate) {
+  // The shear above: d(wind)/dh = ((0, -10) - (-10, 0)) / 2000 m = (5e-3, -5e-3) 1/s; climbing
+  // at 200 m/s through 2 km the wind changes at (1, -1, 0) m/s^2 (exact: linear in altitude).
+  const LinearShearWind shear(1000.0, 10.0, 0.0, 3000.0, 10.0, 0.5 * k_pi);
+  expect_vec_near(shear.rate_ned_m_s2(2000.0, 200.0, 0.0), Vec3(1.0, -1.0, 0.0), 1e-9);
+  expect_vec_near(shear.rate_ned_m_s2(2000.0, -200.0, 0.0), Vec3(-1.0, 1.0, 0.0), 1e-9);
+  expect_vec_near(shear.rate_ned_m_s2(5000.0, 200.0, 0.0), Vec3::Zero(), 1e-12);  // held above
+  expect_vec_near(ConstantWind(20.0, 1.0).rate_ned_m_s2(2000.0, 200.0, 0.0), Vec3::Zero(), 0.0);
+  expect_vec_near(NoWind().rate_ned_m_s2(2000.0, 200.0, 0.0), Vec3::Zero(), 0.0);
+}
+
 }  // namespace
 }  // namespace simspace::env

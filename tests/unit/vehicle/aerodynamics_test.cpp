@@ -113,12 +113,25 @@ TEST(RocketAero, StaticMomentCoefficientsScaleWithQSD) {
   const RocketAero aero(c);
   AeroInput in = condition({400.0, 10.0, 20.0});
   in.cg_body_m = Vec3(10.0, 0.0, 0.0);
-  in.beta_dot_rad_s = 0.05;
-  const Vec3 m = aero.evaluate(in).moment_cg_body_Nm;
+  in.alpha_y_dot_rad_s = 0.05;
+  in.beta_dot_rad_s = 0.7;  // C6 multiplies the yaw-incidence rate of eq. 15, not beta_dot
+  const AeroOutput out = aero.evaluate(in);
+  const Vec3& m = out.moment_cg_body_Nm;
   const double qsd = in.qbar_pa * 3.0 * 2.0;
+  const double c6_moment_per_rate = qsd * 2.0 / (2.0 * in.airspeed_m_s) * -2.0;  // qSD D/2V C6
   EXPECT_NEAR(m.x(), qsd * 0.01 * in.alpha_y_rad, k_rounding_rel * qsd);
   EXPECT_NEAR(m.y(), qsd * -0.5 * in.alpha_p_rad, k_rounding_rel * qsd);
-  EXPECT_NEAR(m.z(), qsd * 2.0 / (2.0 * in.airspeed_m_s) * -2.0 * 0.05, k_rounding_rel * qsd);
+  EXPECT_NEAR(m.z(), c6_moment_per_rate * 0.05, k_rounding_rel * qsd);
+  // The moment is linear in the incidence rates, with the sensitivities the output states.
+  EXPECT_NEAR(out.moment_per_alpha_y_dot_Nm_s.z(), c6_moment_per_rate, k_rounding_rel * qsd);
+  EXPECT_TRUE(out.moment_per_alpha_dot_Nm_s.isZero());
+  EXPECT_TRUE(out.moment_per_beta_dot_Nm_s.isZero());
+  in.alpha_y_dot_rad_s = 0.0;
+  EXPECT_NEAR(aero.evaluate(in).moment_cg_body_Nm.z() + out.moment_per_alpha_y_dot_Nm_s.z() * 0.05,
+              m.z(), k_rounding_rel * qsd);
+  EXPECT_TRUE(aero.uses_incidence_rates());
+  c.c6_yaw_per_yaw_incidence_rate = 0.0;
+  EXPECT_FALSE(RocketAero(c).uses_incidence_rates());
 }
 
 TEST(RocketAero, TabulatedCoefficientsReadTheirNamedVariables) {
@@ -287,7 +300,15 @@ TEST(AeroModel, ZeroAirspeedGivesZeroAndNanIsAnError) {
   const AeroOutput out = aero.evaluate(in);
   EXPECT_TRUE(out.force_body_N.isZero());
   EXPECT_TRUE(out.moment_cg_body_Nm.isZero());
+  // In vacuum (qbar = 0) the Mach number is undefined (NaN): no air, no force, no error.
   in.mach = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(aero.evaluate(in).force_body_N.isZero());
+  // With air, a NaN flight condition is an error.
+  in.airspeed_m_s = 100.0;
+  in.qbar_pa = 500.0;
+  EXPECT_THROW((void)aero.evaluate(in), NumericalError);
+  in.mach = 0.3;
+  in.qbar_pa = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW((void)aero.evaluate(in), NumericalError);
   c.span_m = 0.0;
   EXPECT_THROW(BodyAxisAero{c}, InputError);

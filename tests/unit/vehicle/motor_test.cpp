@@ -84,11 +84,26 @@ TEST(SolidMotor, BurnOutAndIgnition) {
   EXPECT_EQ(motor.evaluate(-1.0, 0.0, 13.0).thrust_N, 0.0);
   EXPECT_FALSE(motor.evaluate(2.0, 0.0, 13.0).burned_out);
   EXPECT_NEAR(motor.evaluate(2.0, 0.0, 13.0).thrust_N, 2100.0, 1e-9);
-  const MotorOutput after = motor.evaluate(6.0, 0.0, 1.0);
+  // The burn is the closed interval [0, 6 s]: at the burn time the curve's last value (0 N
+  // here), after it burnout.
+  EXPECT_FALSE(motor.evaluate(6.0, 0.0, 1.0).burned_out);
+  const MotorOutput after = motor.evaluate(6.0 + 1e-9, 0.0, 1.0);
   EXPECT_TRUE(after.burned_out);
   EXPECT_EQ(after.thrust_N, 0.0);
   EXPECT_EQ(after.mass_flow_kg_s, 0.0);
   EXPECT_TRUE(motor.evaluate(2.0, 0.0, 0.0).burned_out);  // no propellant left
+}
+
+TEST(SolidMotor, AFlatCurveThrustsUpToItsLastInstant) {
+  // The last integrator stage of the step that ends on the burnout evaluates the motor at the
+  // burn time itself: a flat curve must still thrust there, or every step loses impulse.
+  SolidMotorConfig c{"flat", curve({0.0, 10.0}, {5000.0, 5000.0}, Method::linear)};
+  c.propellant_mass_kg = 20.0;
+  const SolidMotor motor(c);
+  const MotorOutput end = motor.evaluate(10.0, 0.0, 1e-300);
+  EXPECT_FALSE(end.burned_out);
+  EXPECT_EQ(end.thrust_N, 5000.0);
+  EXPECT_EQ(end.mass_flow_kg_s, 2.0);  // 20 kg over 10 s
 }
 
 TEST(SolidMotor, HigherAmbientPressureLowersThrust) {

@@ -40,6 +40,13 @@ Atmosphere::Atmosphere(double min_alt_m, double max_alt_m, bool vacuum_above_top
 
 Atmosphere::~Atmosphere() = default;
 
+double ideal_gas_speed_of_sound_m_s(double temperature_k, double molecular_weight_kg_kmol) {
+  if (!(temperature_k > 0.0) || !(molecular_weight_kg_kmol > 0.0)) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return std::sqrt(us76::k_gamma * us76::k_r_star * temperature_k / molecular_weight_kg_kmol);
+}
+
 AtmosphereSample Atmosphere::at(double alt_geometric_m) const {
   if (std::isnan(alt_geometric_m)) {
     throw NumericalError(fmt::format("{} atmosphere: altitude is NaN", name()));
@@ -60,7 +67,7 @@ ExponentialAtmosphere::ExponentialAtmosphere(double rho0_kg_m3, double scale_hei
       scale_height_m_(scale_height_m),
       temperature_k_(temperature_k),
       pressure_per_density_(us76::k_r_star * temperature_k / us76::k_m0),
-      speed_of_sound_m_s_(std::sqrt(us76::k_gamma * us76::k_r_star * temperature_k / us76::k_m0)) {
+      speed_of_sound_m_s_(ideal_gas_speed_of_sound_m_s(temperature_k, us76::k_m0)) {
   require_positive(rho0_kg_m3, "exponential.rho0");
   require_positive(scale_height_m, "exponential.scale_height");
   require_positive(temperature_k, "exponential.temperature");

@@ -22,6 +22,13 @@ struct AtmosphereSample {
   double molecular_weight_kg_kmol;  ///< mean molecular weight [kg/kmol]
 };
 
+/// Speed of sound of an ideal gas [m/s]: a = sqrt(gamma R* T / M), with the U.S. Standard
+/// Atmosphere 1976 values of gamma (1.4) and R* (8314.32 J/(kmol K)) (NOAA-S/T 76-1562, eq. 50),
+/// at kinetic temperature `temperature_k` [K] and mean molecular weight `molecular_weight_kg_kmol`
+/// [kg/kmol] (M0 = 28.9644 below 86 km). NaN unless both are > 0. The one formula every model
+/// and the flight use.
+double ideal_gas_speed_of_sound_m_s(double temperature_k, double molecular_weight_kg_kmol);
+
 /// Thrown when an atmosphere is asked for an altitude outside its range. `what()` names the
 /// model, the altitude asked for and the valid range.
 class OutOfRange : public std::out_of_range {

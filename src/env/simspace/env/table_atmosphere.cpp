@@ -64,7 +64,7 @@ AtmosphereSample TableAtmosphere::do_at(double alt_geometric_m) const {
   const double t = temperature_k_(alt_geometric_m);
   const double p = std::exp(ln_pressure_(alt_geometric_m));
   const double rho = std::exp(ln_density_(alt_geometric_m));
-  return {t, p, rho, std::sqrt(us76::k_gamma * us76::k_r_star * t / us76::k_m0),
+  return {t, p, rho, ideal_gas_speed_of_sound_m_s(t, us76::k_m0),
           rho * us76::k_r_star * t / p};
 }
 

@@ -418,7 +418,7 @@ AtmosphereSample Us76Atmosphere::lower(double alt_geometric_m) const {
             w * (k_molecular_weight_ratio[j + 1] - k_molecular_weight_ratio[j]);
   }
   return {t_m * ratio, p, p * us76::k_m0 / (us76::k_r_star * t_m),
-          std::sqrt(us76::k_gamma * us76::k_r_star * t_m / us76::k_m0), us76::k_m0 * ratio};
+          ideal_gas_speed_of_sound_m_s(t_m, us76::k_m0), us76::k_m0 * ratio};
 }
 
 AtmosphereSample Us76Atmosphere::upper(double alt_geometric_m) const {

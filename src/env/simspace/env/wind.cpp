@@ -60,6 +60,24 @@ Vec3 wind_from_direction(double speed_m_s, double from_direction_rad) {
 
 Wind::~Wind() = default;
 
+Vec3 Wind::rate_ned_m_s2(double alt_geometric_m, double climb_rate_m_s, double t_s) const {
+  const double dt = k_rate_interval_s;
+  const double dh = climb_rate_m_s * dt;
+  return (velocity_ned_m_s(alt_geometric_m + dh, t_s + dt) -
+          velocity_ned_m_s(alt_geometric_m - dh, t_s - dt)) /
+         (2.0 * dt);
+}
+
+Vec3 NoWind::rate_ned_m_s2(double /*alt_geometric_m*/, double /*climb_rate_m_s*/,
+                           double /*t_s*/) const {
+  return Vec3::Zero();
+}
+
+Vec3 ConstantWind::rate_ned_m_s2(double /*alt_geometric_m*/, double /*climb_rate_m_s*/,
+                                 double /*t_s*/) const {
+  return Vec3::Zero();
+}
+
 Vec3 NoWind::velocity_ned_m_s(double /*alt_geometric_m*/, double /*t_s*/) const {
   return Vec3::Zero();
 }

@@ -31,12 +31,22 @@ class Wind {
   /// Air velocity relative to the earth in local NED [m/s] at geometric altitude
   /// `alt_geometric_m` [m] and time `t_s` [s].
   virtual Vec3 velocity_ned_m_s(double alt_geometric_m, double t_s) const = 0;
+  /// Rate of change [m/s^2] of the NED wind seen by a vehicle climbing at `climb_rate_m_s`
+  /// [m/s] through `alt_geometric_m` at `t_s`: dw/dt = dw/dh h' + dw/dt. The default is the
+  /// central difference of velocity_ned_m_s along the path over +-k_rate_interval_s (exact for
+  /// winds linear in altitude and time over that interval; for an interpolated table it is the
+  /// slope of the segment, averaged across a breakpoint within the interval).
+  virtual Vec3 rate_ned_m_s2(double alt_geometric_m, double climb_rate_m_s, double t_s) const;
+
+  /// Half-interval of the default rate's central difference [s].
+  static constexpr double k_rate_interval_s = 1e-3;
 };
 
 /// Still air.
 class NoWind final : public Wind {
  public:
   Vec3 velocity_ned_m_s(double alt_geometric_m, double t_s) const override;
+  Vec3 rate_ned_m_s2(double alt_geometric_m, double climb_rate_m_s, double t_s) const override;
 };
 
 /// The same wind at every altitude and time.
@@ -46,6 +56,7 @@ class ConstantWind final : public Wind {
   /// Throws InputError naming the bad argument.
   ConstantWind(double speed_m_s, double from_direction_rad);
   Vec3 velocity_ned_m_s(double alt_geometric_m, double t_s) const override;
+  Vec3 rate_ned_m_s2(double alt_geometric_m, double climb_rate_m_s, double t_s) const override;
 
  private:
   Vec3 v_ned_m_s_;

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "simspace/core/error.hpp"
+#include "simspace/dynamics/incidence_rates.hpp"
 
 namespace simspace::guidance {
 namespace {
@@ -233,19 +234,8 @@ AttitudeCommand GravityTurn::do_command(const GuidanceInput& in) const {
   const Mat3& c_ned_eci = in.dcm_ned_from_eci;
   const Vec3 omega_earth(0.0, 0.0, in.earth_rate_rad_s);
   const Vec3 v_ground = in.v_eci_m_s - omega_earth.cross(in.r_eci_m);
-  const Vec3 v_ground_ned = c_ned_eci * v_ground;
-  const double radius_m = in.r_eci_m.norm();
-  const Vec3 up = -c_ned_eci.row(2).transpose();
-  const double cos_lat = std::hypot(up.x(), up.y());
-  Vec3 transport_ned = Vec3::Zero();
-  if (radius_m > 0.0) {
-    // Near a pole tan(lat) is unbounded and the heading undefined: drop that term there.
-    constexpr double k_min_cos_lat = 1e-6;
-    const double tan_lat = cos_lat > k_min_cos_lat ? up.z() / cos_lat : 0.0;
-    transport_ned = Vec3(v_ground_ned.y(), -v_ground_ned.x(), -v_ground_ned.y() * tan_lat) /
-                    radius_m;
-  }
-  const Vec3 omega_ned = omega_earth + c_ned_eci.transpose() * transport_ned;
+  const Vec3 omega_ned = dynamics::ned_frame_rate_eci(c_ned_eci, c_ned_eci * v_ground,
+                                                      in.r_eci_m.norm(), in.earth_rate_rad_s);
   const Vec3 v_rel = c_ned_eci.transpose() * v;
   const Vec3 wind = v_ground - v_rel;
   const Vec3 dv_rel = in.gravity_eci_m_s2 - omega_earth.cross(in.v_eci_m_s) - omega_ned.cross(wind);

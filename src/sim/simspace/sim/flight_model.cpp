@@ -1,5 +1,7 @@
 #include "simspace/sim/flight_model.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -10,6 +12,7 @@
 #include "simspace/core/constants.hpp"
 #include "simspace/core/error.hpp"
 #include "simspace/dynamics/air_data.hpp"
+#include "simspace/dynamics/incidence_rates.hpp"
 #include "simspace/dynamics/rigid_body.hpp"
 #include "simspace/math/frames.hpp"
 #include "simspace/math/rotations.hpp"
@@ -111,6 +114,13 @@ FlightVariables declare(VariableRegistry& reg, bool six_dof, int tanks) {
   v.propellant_rate = reg.add("propellant_rate_kg_s", n, "kg/s", "flow out of each tank");
   v.aero_force_body = v3("aero_force_body_n", "N", "aerodynamic force, body axes");
   v.aero_moment_body = v3("aero_moment_body_nm", "N m", "aerodynamic moment about the cg");
+  v.aero_moment_rate_free_body = v3("aero_moment_rate_free_body_nm", "N m",
+                                    "aerodynamic moment without its incidence-rate terms");
+  v.aero_moment_per_rate = reg.add("aero_moment_per_incidence_rate_nm_s", 9, "N m s",
+                                   "d(aero moment)/d(alpha_dot, alpha_y_dot, beta_dot), columns");
+  v.wind_rate_ned = v3("wind_rate_ned_m_s2", "m/s^2", "rate of the wind along the path, NED");
+  v.incidence_rates = v3("incidence_rates_rad_s", "rad/s",
+                         "d/dt of (alpha_p, alpha_y, beta) (eq. 15)");
   v.gravity_eci = v3("gravity_eci_m_s2", "m/s^2", "gravitational acceleration, ECI");
   v.cmd_dcm_body_from_eci = m3("cmd_dcm_body_from_eci", "1", "commanded attitude");
   v.cmd_omega_body = v3("cmd_omega_body_rad_s", "rad/s", "commanded body rate");
@@ -118,6 +128,11 @@ FlightVariables declare(VariableRegistry& reg, bool six_dof, int tanks) {
   v.control_moment_body = v3("control_moment_body_nm", "N m", "control moment about the cg");
   v.jet_force_body = v3("jet_force_body_n", "N", "jet-damping force (eq. 26)");
   v.jet_moment_body = v3("jet_moment_body_nm", "N m", "jet-damping moment (eq. 26)");
+  // Undefined in vacuum (no medium): NaN there, skipped by the run's finiteness checks.
+  reg.allow_undefined(v.temperature);
+  reg.allow_undefined(v.speed_of_sound);
+  reg.allow_undefined(v.mach);
+  // The derivatives come last: FlightSystem checks them as one contiguous range.
   v.d_r = v3("d_r_eci_m_s", "m/s", "derivative of r_eci");
   v.d_v = v3("d_v_eci_m_s2", "m/s^2", "derivative of v_eci");
   if (six_dof) {
@@ -131,13 +146,126 @@ FlightVariables declare(VariableRegistry& reg, bool six_dof, int tanks) {
   return v;
 }
 
+/// Time since ignition [s] of a motor ignited at t_ign_s, evaluated at t_s. A solid motor's
+/// burnout is scheduled by the run at t_ign_s + burn time, computed as here; at that instant
+/// t_s - t_ign_s may round one unit above the burn time, which would read as burned out. Up to
+/// the scheduled instant the time is therefore capped at the burn time.
+double time_since_ignition_s(const vehicle::Motor& motor, double t_s, double t_ign_s) {
+  const double elapsed_s = t_s - t_ign_s;
+  const vehicle::SolidMotor* solid = motor.solid();
+  if (!solid || t_s > t_ign_s + solid->burn_time_s()) return elapsed_s;
+  return std::min(elapsed_s, solid->burn_time_s());
+}
+
 /// Speed of sound where the atmosphere model does not define one (US76 above 86 km): the
-/// ideal-gas value sqrt(gamma R* T / M) with the local mean molecular weight.
+/// ideal-gas value with the local mean molecular weight.
 double speed_of_sound_or_ideal_gas(const env::AtmosphereSample& s) {
   if (std::isfinite(s.speed_of_sound_m_s)) return s.speed_of_sound_m_s;
-  if (!(s.temperature_k > 0) || !(s.molecular_weight_kg_kmol > 0)) return k_nan;
-  return std::sqrt(constants::us76::k_gamma * constants::us76::k_r_star * s.temperature_k /
-                   s.molecular_weight_kg_kmol);
+  return env::ideal_gas_speed_of_sound_m_s(s.temperature_k, s.molecular_weight_kg_kmol);
+}
+
+/// The non-gravitational force on the vehicle in body axes [N]: thrust, aerodynamics, control
+/// and jet damping (6-DOF; the last two are zero in 3-DOF, where no block writes them).
+Vec3 non_gravitational_force_body(const FlightVariables& v, const Workspace& ws, bool six_dof) {
+  Vec3 force = get3(ws, v.thrust_force_body) + get3(ws, v.aero_force_body);
+  if (six_dof) force += get3(ws, v.control_force_body) + get3(ws, v.jet_force_body);
+  return force;
+}
+
+vehicle::AeroInput aero_input(const FlightVariables& v, const Workspace& ws, bool six_dof) {
+  vehicle::AeroInput in;
+  in.mach = ws.scalar(v.mach);
+  in.alpha_rad = ws.scalar(v.alpha);
+  in.beta_rad = ws.scalar(v.beta);
+  in.alpha_p_rad = ws.scalar(v.alpha_p);
+  in.alpha_y_rad = ws.scalar(v.alpha_y);
+  in.alpha_total_rad = ws.scalar(v.alpha_total);
+  in.qbar_pa = ws.scalar(v.qbar);
+  in.airspeed_m_s = ws.scalar(v.airspeed);
+  in.omega_rel_body_rad_s = six_dof ? Vec3(get3(ws, v.omega_air_body)) : Vec3::Zero();
+  in.cg_body_m = get3(ws, v.cg_body);
+  in.altitude_m = ws.scalar(v.altitude);
+  return in;
+}
+
+/// The aerodynamic blocks of a phase. A model whose moment depends on the incidence rates
+/// (eq. 15; AeroModel::uses_incidence_rates) is flown in 6-DOF as three blocks, so that the
+/// rates come from the acceleration the force causes without an algebraic loop: the force and
+/// the rate-free moment with its sensitivities, then the incidence rates from the total
+/// acceleration (dynamics::incidence_rates), then the moment. Otherwise one block writes both.
+template <typename Add>
+void add_aerodynamics(const FlightModel& model, const PhaseConfig& phase, Add& add) {
+  const FlightVariables& v = model.vars();
+  const bool six = model.six_dof();
+  const auto aero = phase.aero;
+  const bool with_rates = six && aero && aero->uses_incidence_rates();
+  const VarId moment_out = with_rates ? v.aero_moment_rate_free_body : v.aero_moment_body;
+  auto evaluate = [v, aero, six, with_rates, moment_out](double, Workspace& ws) {
+    if (!aero) {
+      put3(ws, v.aero_force_body) = Vec3::Zero();
+      put3(ws, moment_out) = Vec3::Zero();
+      return;
+    }
+    const vehicle::AeroOutput out = aero->evaluate(aero_input(v, ws, six));
+    put3(ws, v.aero_force_body) = out.force_body_N;
+    put3(ws, moment_out) = out.moment_cg_body_Nm;
+    if (with_rates) {
+      MapM3 per_rate = put33(ws, v.aero_moment_per_rate);
+      per_rate.col(0) = out.moment_per_alpha_dot_Nm_s;
+      per_rate.col(1) = out.moment_per_alpha_y_dot_Nm_s;
+      per_rate.col(2) = out.moment_per_beta_dot_Nm_s;
+    }
+  };
+  if (!six) {
+    add("aerodynamics",
+        {v.mach, v.alpha, v.beta, v.alpha_p, v.alpha_y, v.alpha_total, v.qbar, v.airspeed,
+         v.cg_body, v.altitude},
+        {v.aero_force_body, v.aero_moment_body}, evaluate);
+    return;
+  }
+  const std::initializer_list<VarId> reads{v.mach,    v.alpha,       v.beta,
+                                           v.alpha_p, v.alpha_y,     v.alpha_total,
+                                           v.qbar,    v.airspeed,    v.omega_air_body,
+                                           v.cg_body, v.altitude};
+  if (!with_rates) {
+    add("aerodynamics", reads, {v.aero_force_body, v.aero_moment_body}, evaluate);
+    return;
+  }
+  add("aerodynamics", reads,
+      {v.aero_force_body, v.aero_moment_rate_free_body, v.aero_moment_per_rate}, evaluate);
+  const double omega_e = model.mission().environment.rotation_rate_rad_s;
+  add("incidence_rates",
+      {v.r_eci, v.v_eci, v.v_ned, v.altitude, v.wind_ned, v.dcm_ned_from_eci, v.dcm_body_from_eci,
+       v.omega_body, v.mass, v.gravity_eci, v.thrust_force_body, v.aero_force_body,
+       v.control_force_body, v.jet_force_body},
+      {v.wind_rate_ned, v.incidence_rates},
+      [v, omega_e, wind = model.mission().environment.wind](double t, Workspace& ws) {
+        const double climb_m_s = -get3(ws, v.v_ned).z();
+        const Vec3 wind_rate =
+            wind ? wind->rate_ned_m_s2(ws.scalar(v.altitude), climb_m_s, t) : Vec3::Zero();
+        dynamics::IncidenceRateInput in;
+        in.dcm_body_from_eci = get33(ws, v.dcm_body_from_eci);
+        in.dcm_ned_from_eci = get33(ws, v.dcm_ned_from_eci);
+        in.r_eci_m = get3(ws, v.r_eci);
+        in.v_eci_m_s = get3(ws, v.v_eci);
+        in.accel_eci_m_s2 = dynamics::translational_acceleration_eci(
+            in.dcm_body_from_eci.transpose(), non_gravitational_force_body(v, ws, true),
+            ws.scalar(v.mass), get3(ws, v.gravity_eci));
+        in.omega_body_rad_s = get3(ws, v.omega_body);
+        in.wind_ned_m_s = get3(ws, v.wind_ned);
+        in.wind_rate_ned_m_s2 = wind_rate;
+        in.earth_rate_rad_s = omega_e;
+        const dynamics::IncidenceRates r = dynamics::incidence_rates(in);
+        put3(ws, v.wind_rate_ned) = wind_rate;
+        put3(ws, v.incidence_rates) =
+            Vec3(r.alpha_p_dot_rad_s, r.alpha_y_dot_rad_s, r.beta_dot_rad_s);
+      });
+  add("aero_moment", {v.aero_moment_rate_free_body, v.aero_moment_per_rate, v.incidence_rates},
+      {v.aero_moment_body}, [v](double, Workspace& ws) {
+        put3(ws, v.aero_moment_body) = get3(ws, v.aero_moment_rate_free_body) +
+                                       get33(ws, v.aero_moment_per_rate) *
+                                           get3(ws, v.incidence_rates);
+      });
 }
 
 }  // namespace
@@ -243,7 +371,7 @@ PhaseComputation::PhaseComputation(const FlightModel& model, const PhaseConfig& 
                                ws.scalar(v.speed_of_sound));
         put3(ws, v.v_air_ned) = a.v_air_ned_m_s;
         ws.scalar(v.airspeed) = a.airspeed_m_s;
-        ws.scalar(v.mach) = std::isfinite(a.mach) ? a.mach : 0.0;
+        ws.scalar(v.mach) = a.mach;  // NaN where the speed of sound is undefined (vacuum)
         ws.scalar(v.qbar) = a.qbar_pa;
       });
 
@@ -355,8 +483,9 @@ PhaseComputation::PhaseComputation(const FlightModel& model, const PhaseConfig& 
           // a step the motor burns on as if a trace of propellant were left: no step sees the
           // thrust vanish part-way.
           const double left = std::max(prop[tank], std::numeric_limits<double>::min());
-          const vehicle::MotorOutput out =
-              veh.motor(i).evaluate(t - t_ign, std::isfinite(p_amb) ? p_amb : 0.0, left);
+          const vehicle::MotorOutput out = veh.motor(i).evaluate(
+              time_since_ignition_s(veh.motor(i), t, t_ign), std::isfinite(p_amb) ? p_amb : 0.0,
+              left);
           if (out.burned_out) continue;
           const Vec3 f = out.thrust_N * out.direction_body;
           force += f;
@@ -373,41 +502,7 @@ PhaseComputation::PhaseComputation(const FlightModel& model, const PhaseConfig& 
         put3(ws, v.jet_exit_body) = flow > 0 ? Vec3(flow_weighted_exit / flow) : cg;
       });
 
-  const auto aero = phase.aero;
-  auto aero_fn = [v, aero, six](double, Workspace& ws) {
-    if (!aero) {
-      put3(ws, v.aero_force_body) = Vec3::Zero();
-      put3(ws, v.aero_moment_body) = Vec3::Zero();
-      return;
-    }
-    vehicle::AeroInput in;
-    in.mach = ws.scalar(v.mach);
-    in.alpha_rad = ws.scalar(v.alpha);
-    in.beta_rad = ws.scalar(v.beta);
-    in.alpha_p_rad = ws.scalar(v.alpha_p);
-    in.alpha_y_rad = ws.scalar(v.alpha_y);
-    in.alpha_total_rad = ws.scalar(v.alpha_total);
-    in.qbar_pa = ws.scalar(v.qbar);
-    in.airspeed_m_s = ws.scalar(v.airspeed);
-    in.omega_rel_body_rad_s = six ? Vec3(get3(ws, v.omega_air_body)) : Vec3::Zero();
-    in.cg_body_m = get3(ws, v.cg_body);
-    in.altitude_m = ws.scalar(v.altitude);
-    const vehicle::AeroOutput out = aero->evaluate(in);
-    put3(ws, v.aero_force_body) = out.force_body_N;
-    put3(ws, v.aero_moment_body) = out.moment_cg_body_Nm;
-  };
-  if (six) {
-    add("aerodynamics",
-        {v.mach, v.alpha, v.beta, v.alpha_p, v.alpha_y, v.alpha_total, v.qbar, v.airspeed,
-         v.omega_air_body, v.cg_body, v.altitude},
-        {v.aero_force_body, v.aero_moment_body}, aero_fn);
-  } else {
-    add("aerodynamics",
-        {v.mach, v.alpha, v.beta, v.alpha_p, v.alpha_y, v.alpha_total, v.qbar, v.airspeed,
-         v.cg_body, v.altitude},
-        {v.aero_force_body, v.aero_moment_body}, aero_fn);
-  }
-
+  add_aerodynamics(model, phase, add);
   add("gravity", {v.r_eci}, {v.gravity_eci}, [v, grav = env.gravity](double, Workspace& ws) {
     // Zonal models are axisymmetric about the spin axis: evaluating them in ECI is exact.
     put3(ws, v.gravity_eci) = grav->acceleration(get3(ws, v.r_eci));
@@ -481,8 +576,7 @@ PhaseComputation::PhaseComputation(const FlightModel& model, const PhaseConfig& 
          v.jet_moment_body, v.gravity_eci, v.propellant_rate},
         {v.d_r, v.d_v, v.d_q, v.d_omega, v.d_propellant},
         [v, inertia_rate_term = m.simulation.inertia_rate_term](double, Workspace& ws) {
-          const Vec3 force = get3(ws, v.thrust_force_body) + get3(ws, v.aero_force_body) +
-                             get3(ws, v.control_force_body) + get3(ws, v.jet_force_body);
+          const Vec3 force = non_gravitational_force_body(v, ws, true);
           const Vec3 moment = get3(ws, v.thrust_moment_body) + get3(ws, v.aero_moment_body) +
                               get3(ws, v.control_moment_body) + get3(ws, v.jet_moment_body);
           const Mat3 c_body_eci = get33(ws, v.dcm_body_from_eci);
@@ -511,7 +605,7 @@ PhaseComputation::PhaseComputation(const FlightModel& model, const PhaseConfig& 
         {v.v_eci, v.dcm_body_from_eci, v.mass, v.thrust_force_body, v.aero_force_body,
          v.gravity_eci, v.propellant_rate},
         {v.d_r, v.d_v, v.d_propellant}, [v](double, Workspace& ws) {
-          const Vec3 force = get3(ws, v.thrust_force_body) + get3(ws, v.aero_force_body);
+          const Vec3 force = non_gravitational_force_body(v, ws, false);
           put3(ws, v.d_r) = get3(ws, v.v_eci);
           put3(ws, v.d_v) = dynamics::translational_acceleration_eci(
               get33(ws, v.dcm_body_from_eci).transpose(), force, ws.scalar(v.mass),
@@ -566,9 +660,36 @@ void FlightSystem::evaluate(double t, const VecX& x) {
   memo_valid_ = false;  // stays so if the sequence throws part-way
   load(t, x);
   phase_->sequence().run(t, ws_);
+  // The derivatives are the last variables declared: one contiguous range (declare()).
+  const std::size_t first = model_.registry().offset(model_.vars().d_r);
+  const std::size_t total = model_.registry().total_size();
+  for (std::size_t i = first; i < total; ++i) {
+    if (!std::isfinite(ws_.values()[i])) [[unlikely]] {
+      check_finite(t);
+      throw NumericalError(fmt::format("non-finite derivative at t = {} s", t));
+    }
+  }
   memo_t_s_ = t;
   memo_x_ = x;  // same size: no allocation
   memo_valid_ = true;
+}
+
+void FlightSystem::check_finite(double t_s) const {
+  if (!phase_) return;
+  const VariableRegistry& reg = model_.registry();
+  for (const Block* block : phase_->sequence().blocks()) {
+    for (VarId id : block->writes()) {
+      if (reg.may_be_undefined(id)) continue;
+      const auto values = ws_.view(id);
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        if (std::isfinite(values[i])) continue;
+        throw NumericalError(fmt::format(
+            "non-finite value {} in flight variable '{}'{} written by block '{}' at t = {} s",
+            values[i], reg.name(id), values.size() > 1 ? fmt::format("[{}]", i) : "",
+            block->name(), t_s));
+      }
+    }
+  }
 }
 
 void FlightSystem::derivatives(double t, const VecX& x, VecX& dxdt) {

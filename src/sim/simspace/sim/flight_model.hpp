@@ -41,7 +41,8 @@ struct FlightVariables {
   VarId mass, cg_body, inertia_body, inertia_rate_body, thrust_force_body, thrust_moment_body,
       thrust, mass_flow, jet_exit_body, propellant_rate;
   // forces and moments
-  VarId aero_force_body, aero_moment_body, gravity_eci, cmd_dcm_body_from_eci, cmd_omega_body,
+  VarId aero_force_body, aero_moment_body, aero_moment_rate_free_body, aero_moment_per_rate,
+      wind_rate_ned, incidence_rates, gravity_eci, cmd_dcm_body_from_eci, cmd_omega_body,
       control_force_body, control_moment_body, jet_force_body, jet_moment_body;
   // derivatives
   VarId d_r, d_v, d_q, d_omega, d_propellant, d_gimbal;
@@ -118,6 +119,13 @@ class FlightSystem final : public ode::System {
   void discrete_state_changed() noexcept { memo_valid_ = false; }
   const Workspace& workspace() const noexcept { return ws_; }
   const FlightModel& model() const noexcept { return model_; }
+
+  /// Checks every variable the current phase's blocks wrote at the last evaluation (those not
+  /// marked VariableRegistry::allow_undefined) and throws NumericalError naming the first
+  /// non-finite one, the block that wrote it (the first in evaluation order: its inputs were
+  /// finite) and the time `t_s`. evaluate checks the derivatives on every call and calls this
+  /// when one is not finite; the trajectory calls it at every output row.
+  void check_finite(double t_s) const;
 
  private:
   void load(double t, const VecX& x);

@@ -311,6 +311,7 @@ RunResult run_mission(const FlightModel& model, const RunOptions& options) {
           stopped = true;
           break;
         }
+        const double t_call = t;
         stepper->initialize(system, t, x);
         const long evals_before = stepper->evaluations();
         const ode::IntegrateResult r = ode::integrate(system, *stepper, ev.events, opts);
@@ -322,11 +323,18 @@ RunResult run_mission(const FlightModel& model, const RunOptions& options) {
         x = r.x;
 
         std::vector<EventTag> happened;
-        if (r.reason == ode::IntegrateResult::Reason::event) {
-          happened.push_back(ev.tags[static_cast<std::size_t>(r.event_index)]);
-        } else if (r.reason == ode::IntegrateResult::Reason::reached_end) {
+        if (r.reason == ode::IntegrateResult::Reason::event ||
+            r.reason == ode::IntegrateResult::Reason::reached_end) {
+          if (r.reason == ode::IntegrateResult::Reason::event) {
+            happened.push_back(ev.tags[static_cast<std::size_t>(r.event_index)]);
+          }
+          // Every scheduled instant this call reached happened too, also when a located event
+          // ended the call on (or within the event tolerance of) that instant.
+          const double reach = t + m.simulation.event_time_tol_s;
           for (const Scheduled& s : ev.scheduled) {
-            if (s.t_s == t_stop) happened.push_back(s.tag);
+            if (s.t_s > t_call && s.t_s <= reach) {
+              happened.push_back(s.tag);
+            }
           }
           if (happened.empty()) {
             result.reason = StopReason::max_time;
@@ -344,6 +352,9 @@ RunResult run_mission(const FlightModel& model, const RunOptions& options) {
           break;
         }
         // Burnouts first (several may coincide), then a phase end or the stop.
+        std::stable_partition(happened.begin(), happened.end(), [](const EventTag& tag) {
+          return tag.kind == EventTag::Kind::motor_burnout;
+        });
         for (const EventTag& tag : happened) {
           if (tag.motor >= 0) ds.cut_off[static_cast<std::size_t>(tag.motor)] = 1;
         }

@@ -118,6 +118,7 @@ std::vector<double> Trajectory::column(std::string_view name) const {
 std::vector<double> sample_trajectory(FlightSystem& system, const DiscreteState& discrete, double t,
                                       const VecX& x) {
   system.evaluate(t, x);
+  system.check_finite(t);
   const FlightModel& model = system.model();
   const MissionConfig& m = model.mission();
   const FlightVariables& v = model.vars();

@@ -57,6 +57,11 @@ VarId VariableRegistry::add(std::string name, int size, std::string unit, std::s
   return VarId{variables_.size() - 1};
 }
 
+void VariableRegistry::allow_undefined(VarId id) {
+  info(id);  // validates the handle
+  variables_[id.index].may_be_undefined = true;
+}
+
 bool VariableRegistry::contains(std::string_view name) const noexcept {
   return std::any_of(variables_.begin(), variables_.end(),
                      [&](const VariableInfo& v) { return v.name == name; });

@@ -33,6 +33,9 @@ struct VariableInfo {
   std::size_t size = 0;     ///< number of doubles (1 scalar, 3 vector, 4 quaternion, 9 matrix)
   std::string unit;         ///< SI unit as text, e.g. "m/s"; "1" for dimensionless
   std::string description;  ///< one line, including the frame when the value has one
+  /// NaN is a legitimate value (the quantity is undefined there: the speed of sound and the
+  /// Mach number in vacuum); the run's finiteness checks skip it.
+  bool may_be_undefined = false;
 };
 
 /// Named slots in one flat array of doubles, in declaration order (offsets are contiguous).
@@ -41,6 +44,11 @@ class VariableRegistry {
   /// Declares a variable of `size` doubles. Throws InputError (key = name) when the name is
   /// empty, contains white space or is already declared, or when size < 1.
   VarId add(std::string name, int size, std::string unit, std::string description);
+
+  /// Marks `id` as a variable whose value may be NaN where it is undefined (VariableInfo).
+  void allow_undefined(VarId id);
+  /// Whether `id` was marked by allow_undefined. Throws InputError for a foreign id.
+  bool may_be_undefined(VarId id) const { return info(id).may_be_undefined; }
 
   /// The variable called `name`. Throws InputError naming the unknown variable and, when the
   /// registry is not empty, the declared name closest to it (Levenshtein distance).

@@ -23,16 +23,25 @@ struct AeroInput {
   /// Body rates relative to the air (eq. 3: inertial rates minus the earth's rotation, in
   /// body axes) [rad/s].
   Vec3 omega_rel_body_rad_s = Vec3::Zero();
-  double alpha_dot_rad_s = 0.0;   ///< d(alpha)/dt [rad/s] (eq. 15 gives the incidence rates)
-  double beta_dot_rad_s = 0.0;    ///< d(beta)/dt [rad/s]
+  double alpha_dot_rad_s = 0.0;    ///< d(alpha)/dt = d(alpha_p)/dt [rad/s] (eq. 15)
+  double alpha_y_dot_rad_s = 0.0;  ///< d(alpha_y)/dt [rad/s] (eq. 15)
+  double beta_dot_rad_s = 0.0;     ///< d(beta)/dt [rad/s]
   Vec3 cg_body_m = Vec3::Zero();  ///< current centre of gravity, body axes [m]
   double altitude_m = 0.0;        ///< geometric altitude [m]
 };
 
 /// Aerodynamic force and its moment about the centre of gravity, body axes.
+///
+/// Models are linear in the incidence rates (alpha_dot, alpha_y_dot, beta_dot), which enter
+/// the moment only: moment(rates) = moment(0) + the sensitivities below times the rates. A
+/// flight computes the force first, then the rates from the acceleration it causes
+/// (dynamics::incidence_rates), then the moment, without an algebraic loop.
 struct AeroOutput {
   Vec3 force_body_N = Vec3::Zero();       ///< [N]
   Vec3 moment_cg_body_Nm = Vec3::Zero();  ///< about AeroInput::cg_body_m [N m]
+  Vec3 moment_per_alpha_dot_Nm_s = Vec3::Zero();    ///< d(moment)/d(alpha_dot) [N m s]
+  Vec3 moment_per_alpha_y_dot_Nm_s = Vec3::Zero();  ///< d(moment)/d(alpha_y_dot) [N m s]
+  Vec3 moment_per_beta_dot_Nm_s = Vec3::Zero();     ///< d(moment)/d(beta_dot) [N m s]
 };
 
 }  // namespace simspace::vehicle

@@ -19,7 +19,7 @@ void require_positive_length(const std::string& key, const char* field, double v
 bool all_finite(const AeroInput& in) {
   const double sum = in.mach + in.alpha_rad + in.beta_rad + in.alpha_p_rad + in.alpha_y_rad +
                      in.alpha_total_rad + in.qbar_pa + in.airspeed_m_s + in.alpha_dot_rad_s +
-                     in.beta_dot_rad_s + in.altitude_m;
+                     in.alpha_y_dot_rad_s + in.beta_dot_rad_s + in.altitude_m;
   // A sum of finite values can only overflow for absurd magnitudes; NaN and inf propagate.
   return std::isfinite(sum) && in.omega_rel_body_rad_s.allFinite() && in.cg_body_m.allFinite();
 }
@@ -33,6 +33,8 @@ AeroModel::AeroModel(std::string name) : name_(std::move(name)) {
 }
 
 AeroOutput AeroModel::evaluate(const AeroInput& input) const {
+  // No air, no force: in vacuum the Mach number and the incidence are undefined (NaN).
+  if (input.qbar_pa == 0.0) return AeroOutput{};
   if (!all_finite(input)) {
     throw NumericalError("aerodynamic model '" + name_ + "': non-finite flight condition");
   }
@@ -48,6 +50,8 @@ RocketAero::RocketAero(RocketAeroConfig config)
     : AeroModel(config.name), config_(std::move(config)) {
   require_positive_length(config_.name, "reference_area_m2", config_.reference_area_m2);
   require_positive_length(config_.name, "reference_diameter_m", config_.reference_diameter_m);
+  const Coefficient& c6 = config_.c6_yaw_per_yaw_incidence_rate;
+  uses_incidence_rates_ = !(c6.is_constant() && c6(AeroInput{}) == 0.0);
 }
 
 AeroOutput RocketAero::do_evaluate(const AeroInput& in) const {
@@ -68,9 +72,11 @@ AeroOutput RocketAero::do_evaluate(const AeroInput& in) const {
   const Vec3 rate_coeff(
       c.c2_roll_damping(in) * w.x() + c.c3_roll_per_yaw_rate(in) * w.z(),
       c.c5_pitch_damping(in) * w.y(),
-      c.c6_yaw_per_yaw_incidence_rate(in) * in.beta_dot_rad_s + c.c7_yaw_damping(in) * w.z());
+      c.c6_yaw_per_yaw_incidence_rate(in) * in.alpha_y_dot_rad_s + c.c7_yaw_damping(in) * w.z());
   out.moment_cg_body_Nm =
       arm_m.cross(out.force_body_N) + qs_N * d_m * (static_coeff + rate_scale_s * rate_coeff);
+  out.moment_per_alpha_y_dot_Nm_s =
+      Vec3(0.0, 0.0, qs_N * d_m * rate_scale_s * c.c6_yaw_per_yaw_incidence_rate(in));
   return out;
 }
 

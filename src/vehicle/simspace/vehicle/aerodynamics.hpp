@@ -17,11 +17,16 @@ class AeroModel {
   virtual ~AeroModel() = default;
 
   /// Force and moment about input.cg_body_m. Zero airspeed or dynamic pressure gives a zero
-  /// output (no division by the airspeed). Throws NumericalError when an input is NaN or
-  /// infinite, and interp::OutOfRange from a table whose extrapolation policy is 'error'.
+  /// output (no division by the airspeed; a zero dynamic pressure whatever the other inputs,
+  /// since in vacuum the Mach number is NaN). Otherwise throws NumericalError when an input is
+  /// NaN or infinite, and interp::OutOfRange from a table whose extrapolation policy is 'error'.
   AeroOutput evaluate(const AeroInput& input) const;
 
   const std::string& name() const noexcept { return name_; }  ///< model name
+
+  /// Whether the moment can depend on the incidence rates (a nonzero sensitivity in
+  /// AeroOutput); a flight computes the rates only for such models.
+  virtual bool uses_incidence_rates() const noexcept { return false; }
 
  protected:
   /// A model called `name` (non-empty; InputError otherwise).
@@ -67,17 +72,21 @@ struct RocketAeroConfig {
 /// the nozzle end, gives a nose-up pitching moment for a stable rocket (cp aft of cg) in these
 /// axes. The moment of the normal force is taken as r x F, which makes a cp aft of the cg
 /// restoring in pitch and yaw; the static terms are normalised by qSD and the rate terms by
-/// qSD^2/(2V) (the standard D/(2V) reduced rates). alpha_y_dot is taken as beta_dot (equal to
-/// first order in the incidence).
+/// qSD^2/(2V) (the standard D/(2V) reduced rates). alpha_y_dot is the rate of the yaw
+/// incidence of eq. 15 (AeroInput::alpha_y_dot_rad_s), which the flight computes from the
+/// acceleration (dynamics::incidence_rates).
 class RocketAero final : public AeroModel {
  public:
   /// Validates S > 0 and D > 0 (InputError keyed by the model name).
   explicit RocketAero(RocketAeroConfig config);
   const RocketAeroConfig& config() const noexcept { return config_; }  ///< the input
+  /// True unless C6 is the constant 0.
+  bool uses_incidence_rates() const noexcept override { return uses_incidence_rates_; }
 
  private:
   AeroOutput do_evaluate(const AeroInput& input) const override;
   RocketAeroConfig config_;
+  bool uses_incidence_rates_ = false;
 };
 
 /// A DAVE-ML style model (AIAA S-119 variable names in brackets): wind-axis lift and drag

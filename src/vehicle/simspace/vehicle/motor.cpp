@@ -118,7 +118,9 @@ MotorOutput SolidMotor::evaluate(double t_since_ignition_s, double ambient_press
   if (t_since_ignition_s < 0.0) {
     return idle_output(direction_body_, config_.thrust_point_body_m, false);
   }
-  if (t_since_ignition_s >= burn_time_s_ || propellant_left_kg <= 0.0) {
+  // Burning on the closed interval [0, burn time]: a step that ends on the burnout (the run
+  // schedules it) evaluates the curve's last value there, so no impulse is lost at the end.
+  if (t_since_ignition_s > burn_time_s_ || propellant_left_kg <= 0.0) {
     return idle_output(direction_body_, config_.thrust_point_body_m, true);
   }
   // A high-order interpolant may undershoot zero between breakpoints: neither thrust nor flow
