@@ -1,7 +1,7 @@
 /// Efficiency on the Kepler problem (mu = 1, a = 1, e = 0.1, 10 revolutions from periapsis):
 /// right-hand-side evaluations against the relative energy error at the end, for every method
 /// over a sweep of steps or tolerances. The table printed here is the one in
-/// docs/integrators.md.
+/// docs/integrators.md; the tests assert the orders, costs and budgets it shows.
 
 #include <gtest/gtest.h>
 
@@ -65,22 +65,102 @@ KeplerRun cheapest_reaching_target(std::string_view name) {
   return KeplerRun{-1, -1, 1.0};
 }
 
-TEST(Kepler, EvaluationsAgainstEnergyError) {
+// Fixed-step methods: the order the docs claim, the order at which the energy error falls,
+// the steps per revolution n of a halving n -> 2n inside the asymptotic range (errors well
+// below 1, well above roundoff 1e-15) and the evaluations per step.
+//
+// Energy order: on an oscillation y' = i w y a method of order p has |R(i w h)|^2 - 1 ~ h^(p+2)
+// per step when p is even (the h^(p+1) term of the error is then orthogonal to y) and ~ h^(p+1)
+// when p is odd; over T/h steps the energy error is O(h^(p+1)) for trapezoid, rk4, rkg4 and
+// O(h) for euler. Cowell's PECE sits 0.5-1 above its order (order test), measured 8.95 here.
+struct FixedStepCase {
+  const char* name;
+  double order;
+  double energy_order;
+  double steps_per_rev;
+  int evaluations_per_step;
+};
+const FixedStepCase k_fixed_cases[] = {{"euler", 1, 1, 16384.0, 1},
+                                       {"trapezoid", 2, 3, 256.0, 2},
+                                       {"rk4", 4, 5, 128.0, 4},
+                                       {"rkg4", 4, 5, 128.0, 4},
+                                       {"cowell8", 8, 9, 32.0, 2}};
+
+// log2(err(n) / err(2n)) against the energy order (measured 0.94, 2.99, 5.00, 5.01, 8.95): the
+// slack covers the O(h) approach to the asymptote (euler's is slowest). A method one order
+// lower than claimed falls a whole order (an odd order p - 1 loses the extra order too, so
+// rk4 of order 3 would show 3), far outside it.
+constexpr double k_energy_order_slack = 0.3;
+// Cowell's starter (dopri5 at tight tolerances onto the first six grid points): "a few
+// hundred to ~1000 evaluations per (re)start" (docs/integrators.md).
+constexpr long k_max_starter_evaluations = 1000;
+
+// Adaptive methods at tolerance 1e-10: the energy error each must reach (100 tol) and the
+// evaluations it may spend (measured 9.99e-10 / 15786, 5.74e-9 / 8515, 9.42e-10 / 2852). The
+// budgets are 1.25 times the measured counts: a step sequence may shift a little with the
+// compiler, but a method whose local error were one order lower would need about
+// 1e10^(1/p - 1/(p+1)) times more steps, 3.2 for p = 5 and 1.4 for Cowell's p = 8; a lost
+// Richardson extrapolation or a wrong error estimate shows in the error bound instead.
+struct AdaptiveCase {
+  const char* name;
+  double max_energy_error;
+  long max_evaluations;
+};
+constexpr double k_adaptive_tol = 1e-10;
+const AdaptiveCase k_adaptive_cases[] = {
+    {"rkg4_variable", 1e-8, 20000}, {"dopri5", 1e-8, 11000}, {"cowell8_variable", 1e-8, 3600}};
+
+void print_row(const char* name, const std::string& setting, const KeplerRun& r) {
+  std::printf("| %s | %s | %ld | %ld | %.2e |\n", name, setting.c_str(), r.steps, r.evaluations,
+              r.energy_error);
+}
+
+void print_table() {
   std::printf("| method | setting | steps | evaluations | relative energy error |\n");
   std::printf("|---|---|---:|---:|---:|\n");
   for (const char* name : {"euler", "trapezoid", "rk4", "rkg4", "cowell8"}) {
     for (double n : {32.0, 64.0, 128.0, 256.0, 512.0, 1024.0}) {
-      const KeplerRun r = run(name, fixed(n));
-      std::printf("| %s | %g steps/rev | %ld | %ld | %.2e |\n", name, n, r.steps, r.evaluations,
-                  r.energy_error);
+      char setting[32];
+      std::snprintf(setting, sizeof setting, "%g steps/rev", n);
+      print_row(name, setting, run(name, fixed(n)));
     }
   }
   for (const char* name : {"rkg4_variable", "dopri5", "cowell8_variable"}) {
     for (double tol : {1e-6, 1e-8, 1e-10, 1e-12}) {
-      const KeplerRun r = run(name, tolerance(tol));
-      std::printf("| %s | tol %g | %ld | %ld | %.2e |\n", name, tol, r.steps, r.evaluations,
-                  r.energy_error);
+      char setting[32];
+      std::snprintf(setting, sizeof setting, "tol %g", tol);
+      print_row(name, setting, run(name, tolerance(tol)));
     }
+  }
+}
+
+/// The energy error falls at least at the claimed order when the step halves, and the
+/// evaluations are what the method costs per step.
+void expect_fixed_step_claims(const FixedStepCase& c) {
+  const KeplerRun coarse = run(c.name, fixed(c.steps_per_rev));
+  const KeplerRun fine = run(c.name, fixed(2.0 * c.steps_per_rev));
+  const double observed = std::log2(coarse.energy_error / fine.energy_error);
+  std::printf("%s: %g -> %g steps/rev, energy error %.3e -> %.3e, observed order %.2f\n", c.name,
+              c.steps_per_rev, 2.0 * c.steps_per_rev, coarse.energy_error, fine.energy_error,
+              observed);
+  EXPECT_GE(observed, c.energy_order - k_energy_order_slack)
+      << c.name << " (order " << c.order << ")";
+  const long per_step = c.evaluations_per_step * fine.steps;
+  if (std::string_view(c.name) == "cowell8") {
+    EXPECT_GT(fine.evaluations, per_step) << "the starter costs evaluations";
+    EXPECT_LE(fine.evaluations, per_step + k_max_starter_evaluations);
+  } else {
+    EXPECT_EQ(fine.evaluations, per_step + 1) << c.name << ": f(t0, x0) once, then per step";
+  }
+}
+
+TEST(Kepler, EvaluationsAgainstEnergyError) {
+  print_table();
+  for (const FixedStepCase& c : k_fixed_cases) expect_fixed_step_claims(c);
+  for (const AdaptiveCase& c : k_adaptive_cases) {
+    const KeplerRun r = run(c.name, tolerance(k_adaptive_tol));
+    EXPECT_LE(r.energy_error, c.max_energy_error) << c.name;
+    EXPECT_LE(r.evaluations, c.max_evaluations) << c.name;
   }
 }
 
