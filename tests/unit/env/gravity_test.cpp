@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "simspace/core/constants.hpp"
 #include "simspace/core/error.hpp"
@@ -63,6 +64,73 @@ TEST(ZonalGravity, J2AtEquatorAndPoleMatchHandValues) {
   const Vec3 r45(5.0e6, 0.0, 5.0e6);
   const Vec3 point = InverseSquareGravity(mu).acceleration(r45);
   EXPECT_LT(g.acceleration(r45).z(), point.z());
+}
+
+// Published WGS-84 values written out here, not read from constants.hpp, so that a slip in a
+// constant (J2 x 1.005, say) fails the comparisons below: GM and a (TR8350.2 table 3.1),
+// J2 = -sqrt(5) C20bar = 1.08262982e-3 (table 3.4).
+constexpr double k_pub_gm_m3_s2 = 3.986004418e14;
+constexpr double k_pub_a_m = 6378137.0;
+constexpr double k_pub_j2 = 1.08262982e-3;
+// The J2 part of the code's acceleration (total minus point mass) carries the rounding of the
+// total, a few ulps of 8-10 m/s^2 ~ 5e-15 m/s^2, against a J2 part of ~1e-2 m/s^2: up to
+// ~5e-13 of it (measured 1e-14 .. 4.2e-13 over the points below). A J2 off by 1 part in 200
+// misses by 5e-3.
+constexpr double k_j2_rel_tol = 1e-12;
+
+/// Hand J2 acceleration, from U_J2 = (mu J2 a^2 / 2) (3 z^2 / r^5 - 1 / r^3) (the n = 2 term
+/// of U = -(mu/r) [1 - J2 (a/r)^2 P2(z/r)]): with rho^2 = x^2 + y^2,
+///   -dU_J2/drho = -(3/2) mu J2 a^2 rho / r^5 (1 - 5 z^2/r^2)
+///   -dU_J2/dz   = -(3/2) mu J2 a^2 z   / r^5 (3 - 5 z^2/r^2).
+/// Returns (a_rho, a_z).
+std::pair<double, double> hand_j2_rho_z(double rho, double z) {
+  const double r2 = rho * rho + z * z;
+  const double r5 = r2 * r2 * std::sqrt(r2);
+  const double k = 1.5 * k_pub_gm_m3_s2 * k_pub_j2 * k_pub_a_m * k_pub_a_m / r5;
+  const double z2_r2 = z * z / r2;
+  return {-k * rho * (1.0 - 5.0 * z2_r2), -k * z * (3.0 - 5.0 * z2_r2)};
+}
+
+/// The code's J2 part at (r, latitude, longitude): the model built as io/environment_loader.cpp
+/// builds `gravity: j2`, minus the hand point mass -mu r_vec / r^3.
+Vec3 code_j2_part(double r, double lat_deg, double lon_deg) {
+  const double lat = lat_deg * constants::k_deg;
+  const double lon = lon_deg * constants::k_deg;
+  const Vec3 pos(r * std::cos(lat) * std::cos(lon), r * std::cos(lat) * std::sin(lon),
+                 r * std::sin(lat));
+  const ZonalGravity j2(wgs84::k_gm_m3_s2, wgs84::k_a_m, wgs84::k_j2);
+  return j2.acceleration(pos) + (k_pub_gm_m3_s2 / (r * r * r)) * pos;
+}
+
+TEST(ZonalGravity, J2TermMatchesTheClosedFormGradient) {
+  struct Point {
+    double r_m, lat_deg, lon_deg;
+  };
+  const Point points[] = {{k_pub_a_m, 0.0, 0.0}, {k_pub_a_m, 90.0, 0.0}, {k_pub_a_m, 45.0, 30.0},
+                          {7.0e6, 0.0, 120.0},   {7.0e6, -90.0, 0.0},    {7.0e6, 45.0, -60.0},
+                          {7.0e6, -30.0, 200.0}};
+  for (const Point& p : points) {
+    const double lat = p.lat_deg * constants::k_deg;
+    const double lon = p.lon_deg * constants::k_deg;
+    const auto [a_rho, a_z] = hand_j2_rho_z(p.r_m * std::cos(lat), p.r_m * std::sin(lat));
+    const Vec3 expected(a_rho * std::cos(lon), a_rho * std::sin(lon), a_z);
+    const Vec3 got = code_j2_part(p.r_m, p.lat_deg, p.lon_deg);
+    EXPECT_LT((got - expected).norm(), k_j2_rel_tol * expected.norm())
+        << "r " << p.r_m << " lat " << p.lat_deg << " lon " << p.lon_deg << ": got "
+        << got.transpose() << ", expected " << expected.transpose();
+  }
+}
+
+TEST(ZonalGravity, J2TermAtTheEquatorIsOneAndAHalfJ2MuOverASquared) {
+  // On the equator at r = a the J2 term points inward (the equatorial bulge pulls harder) with
+  // magnitude (3/2) J2 mu / a^2 = 1.5 * 1.08262982e-3 * 3.986004418e14 / 6378137^2
+  // = 1.59119e-2 m/s^2.
+  const double magnitude = 1.5 * k_pub_j2 * k_pub_gm_m3_s2 / (k_pub_a_m * k_pub_a_m);
+  EXPECT_NEAR(magnitude, 1.59119e-2, 0.5e-7);
+  const Vec3 got = code_j2_part(k_pub_a_m, 0.0, 0.0);
+  EXPECT_NEAR(got.x(), -magnitude, k_j2_rel_tol * magnitude);
+  EXPECT_EQ(got.y(), 0.0);
+  EXPECT_EQ(got.z(), 0.0);
 }
 
 TEST(ZonalGravity, WgsNormalGravityAtEquatorNeedsTheCentrifugalTerm) {
