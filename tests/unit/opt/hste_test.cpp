@@ -4,6 +4,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <functional>
 
 #include "simspace/core/constants.hpp"
 #include "simspace/core/error.hpp"
@@ -15,6 +17,17 @@ namespace {
 
 constexpr double k_deg = constants::k_deg;
 constexpr double k_r0_m = 6371.0e3;
+// Round-earth check (RoundEarthMatchesAnIndependentCartesianIntegration): the reference RK4's
+// error falls as h^4 (measured on the altitude 7e-5 m at h = 0.04 s, 3e-6 m at 0.02 s, so
+// ~2e-7 m at 0.01 s); the HSTE's dopri5 at rel_tol 1e-11 is good to ~1e-11 of the state over
+// the ~1.4e6 m downrange (measured differences at 0.01 s: 5e-9 m/s, 1.3e-5 m, 4e-12 rad). The
+// tolerances are ~100 times those; a dropped or mis-signed round-earth term moves the cutoff
+// state by 2-110 m/s and 1-250 km (measured with such slips planted in hste.cpp).
+constexpr double k_reference_step_s = 0.01;
+constexpr double k_round_speed_tol_m_s = 1e-6;
+constexpr double k_round_position_tol_m = 1e-3;
+constexpr double k_round_flight_path_tol_rad = 1e-9;
+constexpr double k_round_mass_tol_kg = 1e-6;  // both burn at constant flow: roundoff only
 
 /// A small two-stage launcher: 55 t at lift-off, T/W 1.5, 1 t payload.
 HsteVehicle two_stage() {
@@ -187,6 +200,123 @@ TEST(HsteSteering, FlatEarthVacuumLinearTangentMatchesAnalyticAndReference) {
   EXPECT_NEAR(f.final.downrange_m, y[0], k_position_tol_m);
   EXPECT_NEAR(f.final.altitude_m, y[1], k_position_tol_m);
   EXPECT_NEAR(std::hypot(y[2], y[3]), std::hypot(vx, vy), k_speed_tol_m_s);
+}
+
+// ---- Round earth: an independent Cartesian integration of the same flight ------------------
+
+/// Planar state in a non-rotating frame centred on the earth, the launch site at (0, R0) and
+/// downrange along +x: position x, y [m], velocity vx, vy [m/s], mass m [kg].
+using Planar = std::array<double, 5>;
+
+/// Direction of the thrust as an angle from +x (the launch horizontal) [rad], at (t, y).
+using ThrustAngle = std::function<double(double, const Planar&)>;
+
+/// Point mass over a spherical earth in Cartesian form: gravity -mu r / |r|^3 (mu = g0 R0^2),
+/// thrust mdot g0 Isp(p) along `angle`, drag q S CD against the velocity. The HSTE's polar
+/// terms (V/r in gamma', R0/r in s', g sin gamma) are not written: they come out of the geometry.
+Planar planar_rhs(const HsteStage& s, const env::Atmosphere& air, double angle, const Planar& y) {
+  const double mu = constants::k_g0_m_s2 * k_r0_m * k_r0_m;
+  const double r = std::hypot(y[0], y[1]);
+  const double v = std::hypot(y[2], y[3]);
+  const env::AtmosphereSample at = air.at(r - k_r0_m);
+  const double isp = s.isp_vac_s - (s.isp_vac_s - s.isp_sl_s) * at.pressure_pa / 101325.0;
+  const double thrust = s.mass_flow_kg_s * constants::k_g0_m_s2 * isp;
+  const double drag_per_v = 0.5 * at.density_kg_m3 * v * s.reference_area_m2 * s.drag_coefficient;
+  const double g_per_r = mu / (r * r * r);
+  return {y[2], y[3], (thrust * std::cos(angle) - drag_per_v * y[2]) / y[4] - g_per_r * y[0],
+          (thrust * std::sin(angle) - drag_per_v * y[3]) / y[4] - g_per_r * y[1],
+          -s.mass_flow_kg_s};
+}
+
+/// Classic RK4 from t0 to t1 in equal steps of at most `max_step_s`.
+Planar rk4_planar(const HsteStage& s, const env::Atmosphere& air, const ThrustAngle& angle,
+                  double t0, double t1, Planar y, double max_step_s) {
+  const int n = static_cast<int>(std::ceil((t1 - t0) / max_step_s));
+  const double h = (t1 - t0) / n;
+  const auto f = [&](double t, const Planar& p) { return planar_rhs(s, air, angle(t, p), p); };
+  const auto axpy = [](const Planar& a, double c, const Planar& b) {
+    Planar out;
+    for (int j = 0; j < 5; ++j) out[j] = a[j] + c * b[j];
+    return out;
+  };
+  for (int i = 0; i < n; ++i) {
+    const double t = t0 + i * h;
+    const Planar k1 = f(t, y);
+    const Planar k2 = f(t + h / 2, axpy(y, h / 2, k1));
+    const Planar k3 = f(t + h / 2, axpy(y, h / 2, k2));
+    const Planar k4 = f(t + h, axpy(y, h, k3));
+    for (int j = 0; j < 5; ++j) y[j] += h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+  }
+  return y;
+}
+
+/// Eq. 46 in Cartesian form: Omega R0 cos i added along the local horizontal downrange,
+/// (y, -x) / r.
+void add_earth_rotation(const HsteProfile& prof, Planar& y) {
+  const double r = std::hypot(y[0], y[1]);
+  const double dv = constants::wgs84::k_omega_rad_s * k_r0_m * std::cos(prof.inclination_rad);
+  y[2] += dv * y[1] / r;
+  y[3] -= dv * y[0] / r;
+}
+
+/// The HSTE flight profile (header of hste.hpp) flown in the Cartesian frame: vertical rise
+/// (thrust radial), pitch-over (thrust `kick` below the velocity), gravity turn (thrust along
+/// the velocity) to first-stage burnout; eq. 46 adds Omega R0 cos i along the local horizontal
+/// and stage 1 is dropped; then tan psi = A - B tau with psi from the launch horizontal (+x).
+/// Two stages. Returns the state at last-stage cutoff.
+Planar fly_planar(const HsteVehicle& v, const HsteProfile& prof, const env::Atmosphere& air,
+                  const HsteControls& c, double max_step_s) {
+  const HsteStage& s1 = v.stages[0];
+  const HsteStage& s2 = v.stages[1];
+  const ThrustAngle radial = [](double, const Planar& y) { return std::atan2(y[1], y[0]); };
+  const ThrustAngle along_v = [](double, const Planar& y) { return std::atan2(y[3], y[2]); };
+  const ThrustAngle kicked = [&](double t, const Planar& y) {
+    return along_v(t, y) - prof.pitch_over_alpha_rad;
+  };
+  const double t_v = prof.vertical_rise_s;
+  const double t_p = t_v + prof.pitch_over_s;
+  const double t_b = s1.propellant_kg / s1.mass_flow_kg_s;
+  const double m0 =
+      v.payload_kg + s1.propellant_kg + s1.structure_kg + s2.propellant_kg + s2.structure_kg;
+  Planar y{0.0, k_r0_m, 0.0, 0.0, m0};
+  y = rk4_planar(s1, air, radial, 0.0, t_v, y, max_step_s);
+  y = rk4_planar(s1, air, kicked, t_v, t_p, y, max_step_s);
+  y = rk4_planar(s1, air, along_v, t_p, t_b, y, max_step_s);
+  add_earth_rotation(prof, y);
+  y[4] -= s1.structure_kg;
+  const ThrustAngle steering = [&](double t, const Planar&) {
+    return std::atan(c.tan_a - c.b_per_s * (t - t_b));
+  };
+  const double t_end =
+      t_b + c.last_stage_propellant_fraction * s2.propellant_kg / s2.mass_flow_kg_s;
+  return rk4_planar(s2, air, steering, t_b, t_end, y, max_step_s);
+}
+
+TEST(HsteSteering, RoundEarthMatchesAnIndependentCartesianIntegration) {
+  // The HSTE's polar equations (V, gamma, h, s over a sphere, the centrifugal V/r term of
+  // gamma', the turn of the local horizontal phi in alpha = psi - (gamma - phi)) against the
+  // same point-mass flight integrated in Cartesian coordinates, where those terms are not
+  // written but follow from the geometry, with the controls the Newton solve returns.
+  const env::ExponentialAtmosphere air(1.225, 7200.0);
+  HsteProfile prof = profile();
+  prof.inclination_rad = 28.5 * k_deg;
+  const HsteModel model(two_stage(), HsteEarth{}, prof, &air);
+  const HsteNewtonResult sol = solve_end_conditions(model, circular_200km(), {});
+  ASSERT_TRUE(sol.converged) << sol.message;
+  const HsteState& f = sol.flight.final;
+  const Planar y = fly_planar(two_stage(), prof, air, sol.controls, k_reference_step_s);
+  const double r = std::hypot(y[0], y[1]);
+  const double speed = std::hypot(y[2], y[3]);
+  const double gamma = std::asin((y[0] * y[2] + y[1] * y[3]) / (r * speed));
+  std::printf("HSTE: V %.6f m/s, h %.4f m, gamma %.3e rad, s %.4f m, m %.6f kg\n", f.speed_m_s,
+              f.altitude_m, f.flight_path_rad, f.downrange_m, f.mass_kg);
+  std::printf("RK4:  V %.6f m/s, h %.4f m, gamma %.3e rad, s %.4f m, m %.6f kg\n", speed,
+              r - k_r0_m, gamma, k_r0_m * std::atan2(y[0], y[1]), y[4]);
+  EXPECT_NEAR(f.speed_m_s, speed, k_round_speed_tol_m_s);
+  EXPECT_NEAR(f.altitude_m, r - k_r0_m, k_round_position_tol_m);
+  EXPECT_NEAR(f.flight_path_rad, gamma, k_round_flight_path_tol_rad);
+  EXPECT_NEAR(f.downrange_m, k_r0_m * std::atan2(y[0], y[1]), k_round_position_tol_m);
+  EXPECT_NEAR(f.mass_kg, y[4], k_round_mass_tol_kg);
 }
 
 TEST(HsteModel, BadInputThrowsNamingTheKey) {
