@@ -47,7 +47,9 @@ using testing::NescCase;
 /// fraction of its largest magnitude. It applies to Mach and dynamic pressure in every case
 /// (the speed of sound differs likewise: ours 1116.45048 ft/s at sea level as sim_03, the
 /// others 1116.4492-1116.4500) and to every column of the cases with aerodynamic forces.
-/// Observed need: up to 1.5e-6 (case 3 yaw; case 9 altitude 3.5e-7).
+/// Observed need: up to 1.5e-6 (case 3 yaw; case 9 altitude 3.5e-7). Case 9 sits 0.9 ppm of
+/// drag beyond sim_04, the edge tool: 0.7 ppm of it is that tool's density above the
+/// standard's, 0.2 ppm its rounded reference area (pi/16 ft^2); docs/nesc-case9.md.
 constexpr double k_density_rel = 4e-6;
 
 /// Altitude [ft]: 1e-3 ft (0.3 mm). The tools print 9-12 significant digits (1e-4 ft or

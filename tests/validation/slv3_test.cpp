@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "documented_orbit.hpp"
 #include "simspace/io/config_loader.hpp"
 #include "simspace/io/mission_loader.hpp"
 #include "simspace/sim/run.hpp"
@@ -65,23 +66,10 @@ constexpr double k_event_time_s = 1e-5;
 /// exp(-0.7 * 12 * 5 s) ~ 1e-18 after the 5 s spin-up; 1 deg/s covers the output rounding.
 constexpr double k_spin_tol_deg_s = 1.0;
 
-/// Regression values [km, deg]: the final orbits docs/examples.md states for this mission
-/// (rk4 at 0.01 s), as this code computes them, not a reference produced by others. They guard
-/// the flight core against slips that keep the vehicle in orbit: jet damping halved or doubled
-/// moves the 6-DOF apogee by 1.5-1.8 km, a 1 deg error in the launch frame moves the
-/// inclination by 1 deg.
-struct DocumentedOrbit {
-  double perigee_km, apogee_km, inclination_deg;
-};
-constexpr DocumentedOrbit k_documented_6dof{314.4, 886.9, 44.92};
-constexpr DocumentedOrbit k_documented_3dof{312.3, 899.8, 45.03};
-/// Perigee and apogee [km]: the documented figures are rounded to 0.1 km; 0.5 km leaves room
-/// for rounding differences of another compiler or libm, which the four-stage ascent amplifies
-/// (1 m/s at injection is 3.5 km of apogee, so 0.5 km is 0.15 m/s), and stays below the
-/// smallest slip above.
-constexpr double k_orbit_regression_km = 0.5;
-/// Inclination [deg]: documented to 0.01 deg.
-constexpr double k_inclination_regression_deg = 0.01;
+/// Regression values: the final orbits docs/examples.md states (rk4 at 0.01 s)
+/// (documented_orbit.hpp). Jet damping halved or doubled moves the 6-DOF apogee by 1.5-1.8 km.
+constexpr testing::DocumentedOrbit k_documented_6dof{314.4, 886.9, 44.92};
+constexpr testing::DocumentedOrbit k_documented_3dof{312.3, 899.8, 45.03};
 
 fs::path mission_file() {
   return testing::source_dir() / "examples/slv3/mission.yaml";
@@ -107,13 +95,6 @@ const sim::EventRecord& event_of(const sim::RunResult& r, std::string_view phase
 sim::RunResult run(std::span<const std::string> overrides) {
   const sim::FlightModel model(io::load_mission(mission_file(), overrides));
   return sim::run_mission(model);
-}
-
-void expect_documented_orbit(const sim::RunResult& r, const DocumentedOrbit& doc) {
-  const sim::EventRecord& end = r.events.back();
-  EXPECT_NEAR(column(end, "perigee_altitude") / 1e3, doc.perigee_km, k_orbit_regression_km);
-  EXPECT_NEAR(column(end, "apogee_altitude") / 1e3, doc.apogee_km, k_orbit_regression_km);
-  EXPECT_NEAR(column(end, "orbit_i"), doc.inclination_deg, k_inclination_regression_deg);
 }
 
 void print_orbit(const char* label, const sim::RunResult& r) {
@@ -174,8 +155,8 @@ TEST(Slv3, ThreeDofAndSixDofFinalOrbitsAgree) {
   EXPECT_NEAR(column(a, "perigee_altitude"), column(b, "perigee_altitude"), k_perigee_agreement_m);
   EXPECT_NEAR(column(a, "apogee_altitude"), column(b, "apogee_altitude"), k_apogee_agreement_m);
   EXPECT_NEAR(column(a, "orbit_i"), column(b, "orbit_i"), k_inclination_agreement_deg);
-  expect_documented_orbit(six, k_documented_6dof);
-  expect_documented_orbit(three, k_documented_3dof);
+  testing::expect_documented_orbit(six, k_documented_6dof, "SLV-3 6-DOF");
+  testing::expect_documented_orbit(three, k_documented_3dof, "SLV-3 3-DOF");
 }
 
 }  // namespace

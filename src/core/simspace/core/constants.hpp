@@ -21,8 +21,11 @@ inline constexpr double k_b_m = k_a_m * (1.0 - k_f);  ///< semi-minor axis [m]
 inline constexpr double k_e2 = k_f * (2.0 - k_f);     ///< first eccentricity squared
 inline constexpr double k_omega_rad_s = 7.292115e-5;  ///< earth rotation rate [rad/s]
 inline constexpr double k_gm_m3_s2 = 3.986004418e14;  ///< GM incl. atmosphere [m^3/s^2]
-/// Unnormalised zonal coefficients J2..J4 (J2 = -sqrt(5) C20bar of EGM96/WGS-84;
-/// J2 as used by the NESC check-cases, NASA/TM-2015-218675).
+/// Unnormalised zonal coefficients J2..J4. J2 = -sqrt(5) C20bar of the WGS 84 ellipsoid's
+/// normal gravity field (C20bar = -0.484166774985e-3, NIMA TR8350.2), the value of the NESC
+/// check-cases (NASA/TM-2015-218675); EGM96's C20bar would give 1.0826267e-3. J3 and J4 are
+/// those of the SGP4 "wgs84" constant set (Vallado et al., AIAA 2006-6753), which pairs them with
+/// J2 = 1.08262998905e-3: the 1.6e-7 relative difference in J2 is below any effect here.
 inline constexpr double k_j2 = 1.08262982e-3;
 inline constexpr double k_j3 = -2.53215306e-6;
 inline constexpr double k_j4 = -1.61098761e-6;
