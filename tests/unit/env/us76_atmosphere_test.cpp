@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
 
 #include "simspace/core/error.hpp"
 
@@ -100,6 +101,36 @@ TEST(Us76Atmosphere, MeanMolecularWeightFallsFromM0ToLightGases) {
   EXPECT_NEAR(atm.at(100000.0).molecular_weight_kg_kmol, 28.40, 0.005);
   EXPECT_NEAR(atm.at(200000.0).molecular_weight_kg_kmol, 21.30, 0.005);
   EXPECT_NEAR(atm.at(1.0e6).molecular_weight_kg_kmol, 3.94, 0.005);
+}
+
+TEST(Us76Atmosphere, UpperGridIsBuiltOnTheFirstEvaluationAboveItsBase) {
+  // A flight that stays below 86 km never integrates the upper species; the first look above
+  // builds them, with the same values as a model that built them first.
+  const Us76Atmosphere lazy;
+  (void)lazy.at(10e3);
+  (void)lazy.at(Us76Atmosphere::k_z7_m - 1.0);
+  EXPECT_FALSE(lazy.upper_grid_built());
+  const Us76Atmosphere eager;
+  (void)eager.number_densities(500e3);
+  EXPECT_TRUE(eager.upper_grid_built());
+  for (double z : {86e3, 120e3, 333e3, 1.0e6}) {
+    EXPECT_EQ(lazy.at(z).density_kg_m3, eager.at(z).density_kg_m3) << z;
+  }
+  EXPECT_TRUE(lazy.upper_grid_built());
+}
+
+TEST(Us76Atmosphere, ConcurrentFirstEvaluationsAboveTheBaseAgree) {
+  // Two threads ask a fresh model for the upper air at once: one builds the grid, the other
+  // waits for it (std::call_once); both read the values a sequential model gives.
+  const Us76Atmosphere shared;
+  const double reference = Us76Atmosphere().at(300e3).density_kg_m3;
+  double a = 0.0, b = 0.0;
+  std::thread first([&] { a = shared.at(300e3).density_kg_m3; });
+  std::thread second([&] { b = shared.at(300e3).density_kg_m3; });
+  first.join();
+  second.join();
+  EXPECT_EQ(a, reference);
+  EXPECT_EQ(b, reference);
 }
 
 }  // namespace

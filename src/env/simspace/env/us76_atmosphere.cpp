@@ -253,8 +253,8 @@ Us76Atmosphere::Us76Atmosphere(Options options)
     throw InputError("us76.grid_scale",
                      fmt::format("expected a value in (0, 4], got {}", options.grid_scale));
   }
+  grid_scale_ = options.grid_scale;
   build_layers();
-  build_upper_grid(options.grid_scale);
 }
 
 double Us76Atmosphere::geopotential_altitude_m(double alt_geometric_m) {
@@ -281,7 +281,8 @@ void Us76Atmosphere::build_layers() {
   }
 }
 
-void Us76Atmosphere::build_upper_grid(double grid_scale) {
+void Us76Atmosphere::build_upper_grid() const {
+  const double grid_scale = grid_scale_;
   // Integrate segment by segment, keeping the raw state (ln n of five species, u, v) and its
   // derivative at every node; hydrogen needs the whole profile before its constant is known.
   struct RawSegment {
@@ -358,6 +359,10 @@ void Us76Atmosphere::build_upper_grid(double grid_scale) {
 }
 
 Us76NumberDensities Us76Atmosphere::interpolate_ln_n(double alt_m) const {
+  std::call_once(upper_grid_once_, [this] {
+    build_upper_grid();
+    upper_grid_built_.store(true);
+  });
   // At most ten segments: a linear scan is as fast as a binary search. A boundary belongs to
   // the segment above it (so hydrogen exists from 150 km on, as in table VIII).
   std::size_t e = 0;

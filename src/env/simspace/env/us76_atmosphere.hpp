@@ -3,7 +3,9 @@
 /// to 1000 km geometric altitude. Equation numbers below are those of the standard.
 
 #include <array>
+#include <atomic>
 #include <cstddef>
+#include <mutex>
 #include <vector>
 
 #include "simspace/env/atmosphere.hpp"
@@ -70,6 +72,10 @@ class Us76Atmosphere final : public Atmosphere {
   /// Throws OutOfRange outside [86, 1000] km.
   Us76NumberDensities number_densities(double alt_m) const;
 
+  /// Whether the upper grid (86-1000 km) has been built: it is, on the first evaluation above
+  /// 86 km (number_densities or at()).
+  bool upper_grid_built() const noexcept { return upper_grid_built_.load(); }
+
   /// Geopotential altitude H [m'] of geometric altitude Z [m]: H = r0 Z / (r0 + Z).
   static double geopotential_altitude_m(double alt_geometric_m);
 
@@ -103,10 +109,17 @@ class Us76Atmosphere final : public Atmosphere {
   AtmosphereSample upper(double alt_geometric_m) const;
   Us76NumberDensities interpolate_ln_n(double alt_m) const;
   void build_layers();
-  void build_upper_grid(double grid_scale);
+  /// Integrates the number densities from 86 to 1000 km into segments_ (with grid_scale_).
+  void build_upper_grid() const;
 
   std::array<Layer, 7> layers_{};
-  std::vector<Segment> segments_;
+  double grid_scale_ = 1.0;
+  // The upper grid is built on the first evaluation above 86 km, once, thread-safely
+  // (std::call_once): a flight that stays below never pays for it (75 % of `simspace check`
+  // of a low-altitude mission). The model stays immutable to its users.
+  mutable std::once_flag upper_grid_once_;
+  mutable std::atomic<bool> upper_grid_built_{false};
+  mutable std::vector<Segment> segments_;
 };
 
 }  // namespace simspace::env
