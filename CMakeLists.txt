@@ -19,25 +19,29 @@ include(cmake/simspace_layer.cmake)
 
 # Layers, linked one way only (docs/architecture.md). Each layer's headers live
 # under src/<layer>/simspace/<layer>/ and are visible only to the layers above it.
+# DEPENDS lists exactly the layers whose headers a layer includes (tests/check_layers.cmake,
+# run by ctest, fails on an include outside the list and on a link that no include uses).
 simspace_add_layer(core)
 simspace_link(core fmt::fmt)
 simspace_add_layer(math DEPENDS core)
 simspace_link(math Eigen3::Eigen)
-simspace_add_layer(ode DEPENDS math)
-simspace_add_layer(env DEPENDS math)
-simspace_add_layer(vehicle DEPENDS math)
-simspace_add_layer(analysis DEPENDS env ode)
-simspace_add_layer(dynamics DEPENDS vehicle env)
-simspace_add_layer(guidance DEPENDS dynamics)
-simspace_add_layer(sim DEPENDS guidance dynamics analysis ode)
+simspace_add_layer(ode DEPENDS core math)
+simspace_add_layer(env DEPENDS core math)
+simspace_add_layer(vehicle DEPENDS core math)
+simspace_add_layer(analysis DEPENDS core math)
+simspace_add_layer(dynamics DEPENDS math)
+simspace_add_layer(guidance DEPENDS core dynamics math)
+simspace_add_layer(sim DEPENDS analysis core dynamics env guidance math ode vehicle)
 # Debian ships two NLoptConfig.cmake (C: cmake/nlopt, C++: cmake/nlopt_cxx); we need the C++ one.
 find_package(NLopt REQUIRED CONFIG NAMES nlopt_cxx CONFIGS NLoptConfig.cmake)
-simspace_add_layer(opt DEPENDS sim)
+simspace_add_layer(opt DEPENDS core env math ode sim)
 simspace_link(opt NLopt::nlopt_cxx)
 find_package(yaml-cpp REQUIRED)
-simspace_add_layer(io DEPENDS opt sim)
+simspace_add_layer(io DEPENDS core env guidance math ode opt sim vehicle)
 find_package(nlohmann_json REQUIRED)
 simspace_link(io yaml-cpp nlohmann_json::nlohmann_json)
+
+simspace_write_layers("${PROJECT_BINARY_DIR}/simspace_layers.cmake")
 
 add_subdirectory(apps/simspace)
 

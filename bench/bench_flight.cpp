@@ -107,12 +107,9 @@ void derivatives_bench(benchmark::State& state, const std::vector<std::string>& 
   const sim::FlightModel model(load(overrides));
   const sim::MissionConfig& m = model.mission();
   const auto& veh = *m.vehicle;
-  sim::DiscreteState ds;
-  ds.attached = veh.all_attached();
-  ds.ignition_time_s.assign(veh.motor_count(), std::numeric_limits<double>::quiet_NaN());
-  ds.cut_off.assign(veh.motor_count(), 0);
-  ds.ignition_time_s[veh.motor_index("stage1_motor")] = 0.0;
-  ds.phase = 2;
+  sim::DiscreteState ds(veh);
+  ds.begin_phase(2, r.events.at(1).t_s, simspace::Mat3::Identity());
+  ds.ignite(veh.motor_index("stage1_motor"), 0.0);
   const sim::PhaseComputation phase(model, m.phases[2], ds);
   sim::FlightSystem system(model);
   system.set_phase(&phase, r.events.at(1).t_s);  // the end of pitch_over

@@ -33,3 +33,16 @@ simspace_add_test_dir(validation "${CMAKE_CURRENT_SOURCE_DIR}/validation" ${SIMS
 if(TARGET validation)
   add_dependencies(validation simspace)
 endif()
+
+# The layer order: includes follow DEPENDS and every link is used (on the sources), and the
+# check itself rejects a tree that breaks both rules (a fixture).
+add_test(NAME Layers.IncludesFollowTheLayerOrderAndLinksEqualIncludes
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_ROOT=${PROJECT_SOURCE_DIR}/src
+                 -DLAYERS_FILE=${PROJECT_BINARY_DIR}/simspace_layers.cmake
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+add_test(NAME Layers.TheCheckRejectsAnIncludeOfALayerAbove
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_ROOT=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/layers/src
+                 -DLAYERS_FILE=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/layers/layers.cmake
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+set_tests_properties(Layers.TheCheckRejectsAnIncludeOfALayerAbove PROPERTIES
+                     PASS_REGULAR_EXPRESSION "includes simspace/sim/, but layer 'core'.*links 'core'")

@@ -61,8 +61,13 @@ TEST(FlightEvents, APhaseEndingOnTimeEndsEvenWhenADepletionFallsOnThatInstant) {
     EXPECT_NEAR(r.final_time_s, 15.0, k_time_tol_s);
     ASSERT_EQ(r.events.size(), 3u);  // the burnout, the end of the burn, the end of the coast
     EXPECT_EQ(r.events[0].name, "burnout(engine)");
+    EXPECT_EQ(r.events[0].kind, EventKind::burnout);
+    EXPECT_FALSE(r.events[0].ends_phase);
+    EXPECT_EQ(r.events[0].motor, 0);
     EXPECT_NEAR(r.events[0].t_s, 10.0, k_time_tol_s);
     EXPECT_EQ(r.events[1].phase, "burn");
+    EXPECT_EQ(r.events[1].kind, EventKind::end_condition);
+    EXPECT_TRUE(r.events[1].ends_phase);
     EXPECT_NEAR(r.events[1].t_s, 10.0, k_time_tol_s);
     EXPECT_EQ(r.events[2].phase, "coast");
   }

@@ -110,9 +110,10 @@ nlohmann::json run_summary(const sim::MissionConfig& mission, const sim::RunResu
   nlohmann::json events = nlohmann::json::array();
   nlohmann::json burnouts = nlohmann::json::array();
   for (const auto& e : result.events) {
-    nlohmann::json ev = {
-        {"phase", e.phase}, {"event", e.name}, {"t_s", e.t_s}, {"state", state_json(e.sample)}};
-    if (e.name.rfind("end.burnout", 0) == 0) burnouts.push_back(ev);
+    nlohmann::json ev = {{"phase", e.phase},       {"event", e.name},
+                         {"kind", sim::to_string(e.kind)}, {"ends_phase", e.ends_phase},
+                         {"t_s", e.t_s},           {"state", state_json(e.sample)}};
+    if (e.kind == sim::EventKind::burnout) burnouts.push_back(ev);
     events.push_back(std::move(ev));
   }
   j["events"] = events;

@@ -37,7 +37,7 @@ const std::vector<double>& row_at(const sim::RunResult& run, const RunInstant& a
       return rows.back();
     case RunInstant::Kind::phase_end:
       for (const sim::EventRecord& e : run.events) {
-        if (e.phase == at.phase && !e.sample.empty()) {
+        if (e.phase == at.phase && e.ends_phase && !e.sample.empty()) {
           return e.sample;
         }
       }

@@ -310,7 +310,8 @@ double FlightModel::rotation_angle_rad(double t_s) const {
 // ---------------------------------------------------------------------------------------------
 
 PhaseComputation::PhaseComputation(const FlightModel& model, const PhaseConfig& phase,
-                                   const DiscreteState& discrete) {
+                                   const DiscreteState& discrete)
+    : discrete_(&discrete) {
   const MissionConfig& m = model.mission();
   const FlightVariables& v = model.vars();
   const bool six = model.six_dof();
@@ -390,14 +391,14 @@ PhaseComputation::PhaseComputation(const FlightModel& model, const PhaseConfig& 
     in.r_eci_m = get3(ws, v.r_eci);
     in.v_eci_m_s = get3(ws, v.v_eci);
     in.v_rel_ned_m_s = get3(ws, v.v_air_ned);
-    in.dcm_body_from_eci_at_phase_start = ds->dcm_body_from_eci_at_phase_start;
+    in.dcm_body_from_eci_at_phase_start = ds->dcm_body_from_eci_at_phase_start();
     in.earth_rate_rad_s = omega_e;
     if (six_dof) {
       in.dcm_body_from_eci = get33(ws, v.dcm_body_from_eci);
       in.omega_body_rad_s = get3(ws, v.omega_body);
       in.gravity_eci_m_s2 = get3(ws, v.gravity_eci);
     } else {
-      in.dcm_body_from_eci = ds->dcm_body_from_eci_at_phase_start;
+      in.dcm_body_from_eci = ds->dcm_body_from_eci_at_phase_start();
     }
     return in;
   };
@@ -453,7 +454,7 @@ PhaseComputation::PhaseComputation(const FlightModel& model, const PhaseConfig& 
   add("mass_properties", {v.propellant}, {v.mass, v.cg_body, v.inertia_body},
       [v, &veh, ds](double, Workspace& ws) {
         const auto prop = ws.view(v.propellant).first(veh.tank_count());
-        const vehicle::MassProperties mp = veh.mass_properties(prop, ds->attached);
+        const vehicle::MassProperties mp = veh.mass_properties(prop, ds->attached());
         ws.scalar(v.mass) = mp.mass_kg;
         put3(ws, v.cg_body) = mp.cg_body_m;
         put33(ws, v.inertia_body) = mp.inertia_cg_body_kg_m2;
@@ -474,8 +475,8 @@ PhaseComputation::PhaseComputation(const FlightModel& model, const PhaseConfig& 
         double thrust = 0.0;
         double flow = 0.0;
         for (std::size_t i = 0; i < veh.motor_count(); ++i) {
-          const double t_ign = ds->ignition_time_s[i];
-          if (std::isnan(t_ign) || ds->cut_off[i] || !ds->attached.stage(veh.motor_stage(i))) {
+          const double t_ign = ds->ignition_time_s(i);
+          if (std::isnan(t_ign) || ds->cut_off(i) || !ds->attached().stage(veh.motor_stage(i))) {
             continue;
           }
           const std::size_t tank = veh.motor_tank(i);
@@ -518,7 +519,7 @@ PhaseComputation::PhaseComputation(const FlightModel& model, const PhaseConfig& 
           for (std::size_t i = 0; i < n; ++i) dprop[i] = -rate[i];
           // The mass_properties block has the total mass and cg of this evaluation.
           const vehicle::MassPropertiesRate r =
-              veh.mass_properties_rate(prop, std::span<const double>(dprop.data(), n), ds->attached,
+              veh.mass_properties_rate(prop, std::span<const double>(dprop.data(), n), ds->attached(),
                                        ws.scalar(v.mass), get3(ws, v.cg_body));
           put33(ws, v.inertia_rate_body) = r.inertia_rate_body_kg_m2_s;
         });
@@ -656,7 +657,8 @@ void FlightSystem::evaluate(double t, const VecX& x) {
     throw InputError("x", "expected a state of " + std::to_string(memo_x_.size()) +
                               " components, got " + std::to_string(x.size()));
   }
-  if (memo_valid_ && t == memo_t_s_ && x == memo_x_) return;
+  const std::uint64_t version = phase_->discrete().version();
+  if (memo_valid_ && t == memo_t_s_ && version == memo_version_ && x == memo_x_) return;
   memo_valid_ = false;  // stays so if the sequence throws part-way
   load(t, x);
   phase_->sequence().run(t, ws_);
@@ -670,6 +672,7 @@ void FlightSystem::evaluate(double t, const VecX& x) {
     }
   }
   memo_t_s_ = t;
+  memo_version_ = version;
   memo_x_ = x;  // same size: no allocation
   memo_valid_ = true;
 }

@@ -9,22 +9,12 @@
 #include "simspace/math/types.hpp"
 #include "simspace/ode/system.hpp"
 #include "simspace/sim/block.hpp"
+#include "simspace/sim/discrete_state.hpp"
 #include "simspace/sim/mission.hpp"
 #include "simspace/sim/sequencer.hpp"
 #include "simspace/sim/variables.hpp"
 
 namespace simspace::sim {
-
-/// What changes only at phase transitions: attached parts, motor ignitions and cut-offs,
-/// the phase clock and the attitude at phase start (for attitude hold).
-struct DiscreteState {
-  vehicle::AttachedSet attached;
-  std::vector<double> ignition_time_s;  ///< per motor; NaN while not ignited
-  std::vector<char> cut_off;            ///< per motor; 1 once shut down
-  std::size_t phase = 0;
-  double phase_start_s = 0.0;
-  Mat3 dcm_body_from_eci_at_phase_start = Mat3::Identity();
-};
 
 /// Handles of the flight variables. Names (and their units and frames) are listed by
 /// `simspace plan` and documented in docs/flight-variables.md.
@@ -89,8 +79,11 @@ class PhaseComputation {
   PhaseComputation(const FlightModel& model, const PhaseConfig& phase,
                    const DiscreteState& discrete);
   const Sequence& sequence() const noexcept { return *sequence_; }
+  /// The discrete state the blocks read (not owned; outlives the computation).
+  const DiscreteState& discrete() const noexcept { return *discrete_; }
 
  private:
+  const DiscreteState* discrete_;
   std::vector<std::unique_ptr<Block>> blocks_;
   std::unique_ptr<Sequence> sequence_;
 };
@@ -105,8 +98,9 @@ class FlightSystem final : public ode::System {
   void derivatives(double t, const VecX& x, VecX& dxdt) override;
 
   /// Runs the current phase's sequence at (t, x); the workspace then holds every variable.
-  /// When (t, x) equals the pair of the previous evaluation, bit for bit, the workspace already
-  /// holds its values and the sequence is not run again (a per-run memo: the one-step methods
+  /// When (t, x) equals the pair of the previous evaluation, bit for bit, and the discrete
+  /// state has the same version (DiscreteState::version), the workspace already holds its
+  /// values and the sequence is not run again (a per-run memo: the one-step methods
   /// evaluate f at the end of each step and the event functions then ask for the same point).
   /// The sequence has no previous-step values in a flight (`simspace plan`: loops none), so a
   /// second run at the same (t, x) would give the same values. Throws NumericalError when no
@@ -114,9 +108,6 @@ class FlightSystem final : public ode::System {
   void evaluate(double t, const VecX& x);
   /// Sets the phase whose sequence evaluate runs; forgets the memo.
   void set_phase(const PhaseComputation* phase, double phase_start_s);
-  /// Forgets the memo of evaluate. Call it whenever the DiscreteState the phase computation
-  /// reads changes (a motor cut off within a phase), since the memo is keyed on (t, x) only.
-  void discrete_state_changed() noexcept { memo_valid_ = false; }
   const Workspace& workspace() const noexcept { return ws_; }
   const FlightModel& model() const noexcept { return model_; }
 
@@ -135,6 +126,7 @@ class FlightSystem final : public ode::System {
   double phase_start_s_ = 0.0;
   bool memo_valid_ = false;  // ws_ holds the values at (memo_t_s_, memo_x_)
   double memo_t_s_ = 0.0;
+  std::uint64_t memo_version_ = 0;  // DiscreteState::version of the memo
   VecX memo_x_;  // sized once, at construction
 };
 

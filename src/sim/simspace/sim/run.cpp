@@ -17,8 +17,6 @@
 namespace simspace::sim {
 namespace {
 
-constexpr double k_nan = std::numeric_limits<double>::quiet_NaN();
-
 std::string phase_key(const PhaseConfig& phase, const char* what) {
   return "phases." + phase.name + "." + what;
 }
@@ -29,22 +27,21 @@ void apply_transitions(const vehicle::Vehicle& veh, const PhaseConfig& phase, do
   for (const std::string& name : phase.jettison) {
     const vehicle::Vehicle::Part part = veh.part(name);
     if (part.kind == vehicle::Vehicle::Part::Kind::stage) {
-      ds.attached.set_stage(part.index, false);
+      ds.jettison_stage(part.index);
     } else {
-      ds.attached.set_item(part.index, false);
+      ds.jettison_item(part.index);
     }
   }
   for (const std::string& name : phase.cut_off) {
-    ds.cut_off.at(veh.motor_index(name)) = 1;
+    ds.shut_down(veh.motor_index(name));
   }
   for (const std::string& name : phase.ignite) {
     const std::size_t i = veh.motor_index(name);
-    if (!ds.attached.stage(veh.motor_stage(i))) {
+    if (!ds.attached().stage(veh.motor_stage(i))) {
       throw InputError(phase_key(phase, "ignite"),
                        "motor '" + name + "' belongs to a stage already jettisoned");
     }
-    ds.ignition_time_s.at(i) = t;
-    ds.cut_off.at(i) = 0;
+    ds.ignite(i, t);
   }
 }
 
@@ -80,8 +77,8 @@ struct PhaseEvents {
 };
 
 bool is_burning(const vehicle::Vehicle& veh, const DiscreteState& ds, std::size_t i) {
-  return !std::isnan(ds.ignition_time_s[i]) && !ds.cut_off[i] &&
-         ds.attached.stage(veh.motor_stage(i));
+  return !std::isnan(ds.ignition_time_s(i)) && !ds.cut_off(i) &&
+         ds.attached().stage(veh.motor_stage(i));
 }
 
 std::string burnout_name(const vehicle::Vehicle& veh, std::size_t i) {
@@ -95,7 +92,7 @@ void add_burnout(const FlightModel& model, const DiscreteState& ds, std::size_t 
   const vehicle::Vehicle& veh = *model.mission().vehicle;
   tag.motor = static_cast<int>(i);
   if (const auto* solid = veh.motor(i).solid()) {
-    out.scheduled.push_back({ds.ignition_time_s[i] + solid->burn_time_s(), std::move(tag)});
+    out.scheduled.push_back({ds.ignition_time_s(i) + solid->burn_time_s(), std::move(tag)});
     return;
   }
   const int k = model.layout().propellant + static_cast<int>(veh.motor_tank(i));
@@ -110,7 +107,7 @@ PhaseEvents make_events(FlightSystem& system, const PhaseConfig& phase, const Di
   const vehicle::Vehicle& veh = *m.vehicle;
   const FlightVariables& v = model.vars();
   const StateLayout& l = model.layout();
-  const double phase_start_s = ds.phase_start_s;
+  const double phase_start_s = ds.phase_start_s();
   PhaseEvents out;
   FlightSystem* sys = &system;
   auto scalar_at = [sys](VarId id) {
@@ -213,6 +210,22 @@ PhaseEvents make_events(FlightSystem& system, const PhaseConfig& phase, const Di
 
 }  // namespace
 
+std::string to_string(EventKind kind) {
+  switch (kind) {
+    case EventKind::end_condition:
+      return "end_condition";
+    case EventKind::burnout:
+      return "burnout";
+    case EventKind::ground_impact:
+      return "ground_impact";
+    case EventKind::max_time:
+      return "max_time";
+    case EventKind::step_limit:
+      return "step_limit";
+  }
+  return "unknown";
+}
+
 std::string to_string(StopReason reason) {
   switch (reason) {
     case StopReason::completed:
@@ -234,10 +247,7 @@ RunResult run_mission(const FlightModel& model, const RunOptions& options) {
   if (m.phases.empty()) throw InputError("phases", "the mission has no phase");
 
   RunResult result;
-  DiscreteState ds;
-  ds.attached = veh.all_attached();
-  ds.ignition_time_s.assign(veh.motor_count(), k_nan);
-  ds.cut_off.assign(veh.motor_count(), 0);
+  DiscreteState ds(veh);
   for (const auto& p : m.phases) result.trajectory.phase_names.push_back(p.name);
 
   FlightSystem system(model);
@@ -245,12 +255,13 @@ RunResult run_mission(const FlightModel& model, const RunOptions& options) {
   double t = 0.0;
   auto record = [&](double tt, const VecX& xx) {
     result.trajectory.rows.push_back(sample_trajectory(system, ds, tt, xx));
-    result.trajectory.phase_of_row.push_back(ds.phase);
-    if (options.progress) options.progress(tt, ds.phase, result.trajectory.rows.back());
+    result.trajectory.phase_of_row.push_back(ds.phase());
+    if (options.progress) options.progress(tt, ds.phase(), result.trajectory.rows.back());
   };
-  auto record_event = [&](const std::string& phase, const std::string& name) {
+  auto record_event = [&](const std::string& phase, const std::string& name, EventKind kind,
+                          bool ends_phase = false, int motor = -1) {
     record(t, x);
-    result.events.push_back({phase, name, t, result.trajectory.rows.back()});
+    result.events.push_back({phase, name, kind, ends_phase, motor, t, result.trajectory.rows.back()});
   };
   const StateLayout& layout = model.layout();
   const double t_max = m.simulation.max_time_s;
@@ -258,19 +269,19 @@ RunResult run_mission(const FlightModel& model, const RunOptions& options) {
   bool stopped = false;
   for (std::size_t p = 0; p < m.phases.size() && !stopped; ++p) {
     const PhaseConfig& phase = m.phases[p];
-    ds.phase = p;
-    ds.phase_start_s = t;
-    apply_transitions(veh, phase, t, ds);
+    Mat3 dcm_at_start;
     if (model.six_dof()) {
       x.segment<4>(layout.q).normalize();
       const Quat q(x[layout.q], x[layout.q + 1], x[layout.q + 2], x[layout.q + 3]);
-      ds.dcm_body_from_eci_at_phase_start = math::dcm_from_quat(q);
+      dcm_at_start = math::dcm_from_quat(q);
     } else if (p == 0) {
-      ds.dcm_body_from_eci_at_phase_start = initial_attitude(model);
+      dcm_at_start = initial_attitude(model);
     } else {
-      ds.dcm_body_from_eci_at_phase_start =
+      dcm_at_start =
           Eigen::Map<const Mat3>(system.workspace().view(model.vars().dcm_body_from_eci).data());
     }
+    ds.begin_phase(p, t, dcm_at_start);
+    apply_transitions(veh, phase, t, ds);
     const PhaseComputation computation(model, phase, ds);
     system.set_phase(&computation, t);
     if (phase.end.empty() && p + 1 < m.phases.size()) {
@@ -293,10 +304,9 @@ RunResult run_mission(const FlightModel& model, const RunOptions& options) {
         for (std::size_t i = 0; i < veh.motor_count(); ++i) {
           if (is_burning(veh, ds, i) && !veh.motor(i).is_solid() &&
               x[layout.propellant + static_cast<int>(veh.motor_tank(i))] <= 0.0) {
-            ds.cut_off[i] = 1;
+            ds.shut_down(i);
           }
         }
-        system.discrete_state_changed();  // the loop above may have cut motors off
         const PhaseEvents ev = make_events(system, phase, ds);
         double t_stop = t_max;
         for (const Scheduled& s : ev.scheduled) {
@@ -307,7 +317,7 @@ RunResult run_mission(const FlightModel& model, const RunOptions& options) {
           result.reason = StopReason::max_time;
           result.message =
               fmt::format("maximum time {} s reached in phase '{}'", t_max, phase.name);
-          record_event(phase.name, "max_time");
+          record_event(phase.name, "max_time", EventKind::max_time);
           stopped = true;
           break;
         }
@@ -339,7 +349,7 @@ RunResult run_mission(const FlightModel& model, const RunOptions& options) {
           if (happened.empty()) {
             result.reason = StopReason::max_time;
             result.message = fmt::format("maximum time {} s reached in phase '{}'", t, phase.name);
-            record_event(phase.name, "max_time");
+            record_event(phase.name, "max_time", EventKind::max_time);
             stopped = true;
             break;
           }
@@ -347,7 +357,7 @@ RunResult run_mission(const FlightModel& model, const RunOptions& options) {
           result.reason = StopReason::numerical;
           result.message =
               fmt::format("step limit reached at t = {} s in phase '{}'", t, phase.name);
-          record_event(phase.name, "step_limit");
+          record_event(phase.name, "step_limit", EventKind::step_limit);
           stopped = true;
           break;
         }
@@ -356,11 +366,15 @@ RunResult run_mission(const FlightModel& model, const RunOptions& options) {
           return tag.kind == EventTag::Kind::motor_burnout;
         });
         for (const EventTag& tag : happened) {
-          if (tag.motor >= 0) ds.cut_off[static_cast<std::size_t>(tag.motor)] = 1;
+          if (tag.motor >= 0) ds.shut_down(static_cast<std::size_t>(tag.motor));
         }
-        system.discrete_state_changed();
         for (const EventTag& tag : happened) {
-          record_event(phase.name, tag.name);
+          const EventKind kind = tag.motor >= 0 ? EventKind::burnout
+                                 : tag.kind == EventTag::Kind::ground_impact
+                                     ? EventKind::ground_impact
+                                     : EventKind::end_condition;
+          record_event(phase.name, tag.name, kind, tag.kind == EventTag::Kind::phase_end,
+                       tag.motor);
           if (tag.kind == EventTag::Kind::ground_impact) {
             result.reason = StopReason::ground_impact;
             result.message =
@@ -403,10 +417,7 @@ std::string describe_plan(const FlightModel& model) {
   std::ostringstream out;
   out << "mission: " << m.name << " (" << (model.six_dof() ? "6-DOF" : "3-DOF") << ", "
       << model.layout().size << " states)\n";
-  DiscreteState ds;
-  ds.attached = veh.all_attached();
-  ds.ignition_time_s.assign(veh.motor_count(), k_nan);
-  ds.cut_off.assign(veh.motor_count(), 0);
+  DiscreteState ds(veh);
   for (std::size_t p = 0; p < m.phases.size(); ++p) {
     const PhaseConfig& phase = m.phases[p];
     apply_transitions(veh, phase, static_cast<double>(p), ds);

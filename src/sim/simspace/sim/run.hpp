@@ -21,10 +21,25 @@ enum class StopReason {
   numerical,      ///< a NaN or an integrator failure; see RunResult::message
 };
 
-/// One event instant: a phase end or a stop.
+/// What kind of instant an event is.
+enum class EventKind {
+  end_condition,  ///< a phase's end condition other than a burnout (time, altitude, Mach...)
+  burnout,        ///< a motor burnt out (a solid's curve ended or a tank ran dry)
+  ground_impact,  ///< the altitude fell through zero
+  max_time,       ///< simulation.max_time_s reached
+  step_limit,     ///< the integrator's step limit reached
+};
+
+/// The text of an event kind ("end_condition", "burnout", ...), as summary.json writes it.
+std::string to_string(EventKind kind);
+
+/// One event instant: a burnout, a phase end or a stop.
 struct EventRecord {
   std::string phase;  ///< phase in which it happened
-  std::string name;   ///< which condition, e.g. "end.burnout(stage1)", "ground_impact"
+  std::string name;   ///< as reported, e.g. "end.altitude", "burnout(stage1_motor)"
+  EventKind kind = EventKind::end_condition;
+  bool ends_phase = false;  ///< the event ended its phase (an end condition that fired)
+  int motor = -1;           ///< for a burnout, the motor's index in the vehicle
   double t_s = 0.0;
   std::vector<double> sample;  ///< the trajectory columns at that instant
 };

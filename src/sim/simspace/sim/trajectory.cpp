@@ -181,7 +181,7 @@ std::vector<double> sample_trajectory(FlightSystem& system, const DiscreteState&
   {
     const auto prop = ws.view(v.propellant);
     for (std::size_t i = 0; i < m.vehicle->tank_count(); ++i) {
-      if (discrete.attached.stage(i)) propellant += prop[i];
+      if (discrete.attached().stage(i)) propellant += prop[i];
     }
   }
 

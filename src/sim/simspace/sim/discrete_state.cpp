@@ -1,0 +1,40 @@
+#include "simspace/sim/discrete_state.hpp"
+
+#include <limits>
+
+namespace simspace::sim {
+
+DiscreteState::DiscreteState(const vehicle::Vehicle& vehicle)
+    : attached_(vehicle.all_attached()),
+      ignition_time_s_(vehicle.motor_count(), std::numeric_limits<double>::quiet_NaN()),
+      cut_off_(vehicle.motor_count(), 0) {}
+
+void DiscreteState::jettison_stage(std::size_t stage) {
+  attached_.set_stage(stage, false);
+  ++version_;
+}
+
+void DiscreteState::jettison_item(std::size_t item) {
+  attached_.set_item(item, false);
+  ++version_;
+}
+
+void DiscreteState::ignite(std::size_t i, double t_s) {
+  ignition_time_s_.at(i) = t_s;
+  cut_off_.at(i) = 0;
+  ++version_;
+}
+
+void DiscreteState::shut_down(std::size_t i) {
+  cut_off_.at(i) = 1;
+  ++version_;
+}
+
+void DiscreteState::begin_phase(std::size_t phase, double t_s, const Mat3& dcm_body_from_eci) {
+  phase_ = phase;
+  phase_start_s_ = t_s;
+  dcm_at_phase_start_ = dcm_body_from_eci;
+  ++version_;
+}
+
+}  // namespace simspace::sim

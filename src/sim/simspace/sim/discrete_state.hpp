@@ -1,0 +1,52 @@
+#pragma once
+/// The discrete state of a flight: what changes only at events and phase transitions.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "simspace/math/types.hpp"
+#include "simspace/vehicle/vehicle.hpp"
+
+namespace simspace::sim {
+
+/// Attached parts, motor ignitions and cut-offs, the current phase, its start time and the
+/// attitude at its start (for attitude hold). Every change goes through a mutator, which
+/// increments version(): a computation that cached values derived from the discrete state
+/// (FlightSystem's memo) compares versions instead of trusting its caller to say so.
+class DiscreteState {
+ public:
+  /// Every part of `vehicle` attached, no motor ignited, phase 0 starting at t = 0.
+  explicit DiscreteState(const vehicle::Vehicle& vehicle);
+
+  const vehicle::AttachedSet& attached() const noexcept { return attached_; }
+  /// Ignition time of motor `i` [s]; NaN while not ignited.
+  double ignition_time_s(std::size_t i) const { return ignition_time_s_.at(i); }
+  /// Whether motor `i` has been shut down (cut off or burnt out) since its last ignition.
+  bool cut_off(std::size_t i) const { return cut_off_.at(i) != 0; }
+  std::size_t phase() const noexcept { return phase_; }
+  double phase_start_s() const noexcept { return phase_start_s_; }
+  const Mat3& dcm_body_from_eci_at_phase_start() const noexcept { return dcm_at_phase_start_; }
+  /// Incremented by every mutator.
+  std::uint64_t version() const noexcept { return version_; }
+
+  void jettison_stage(std::size_t stage);
+  void jettison_item(std::size_t item);
+  /// Ignites motor `i` at `t_s` (a relight clears its cut-off).
+  void ignite(std::size_t i, double t_s);
+  /// Shuts motor `i` down (a commanded cut-off or a burnout).
+  void shut_down(std::size_t i);
+  /// Starts phase `phase` at `t_s` with the body attitude `dcm_body_from_eci` [ECI -> body].
+  void begin_phase(std::size_t phase, double t_s, const Mat3& dcm_body_from_eci);
+
+ private:
+  vehicle::AttachedSet attached_;
+  std::vector<double> ignition_time_s_;
+  std::vector<char> cut_off_;
+  std::size_t phase_ = 0;
+  double phase_start_s_ = 0.0;
+  Mat3 dcm_at_phase_start_ = Mat3::Identity();
+  std::uint64_t version_ = 0;
+};
+
+}  // namespace simspace::sim
