@@ -85,5 +85,19 @@ TEST(RigidBody, JetDampingForceAndMomentByHand) {
   EXPECT_NEAR(m.z(), 0.0, k_tol);
 }
 
+TEST(RigidBody, SymmetricSolveMatchesAPivotedLu) {
+  // A full inertia tensor (products of inertia, a 1:20 spread of moments) and a nearly
+  // axisymmetric slender one; the reference is Eigen's fully pivoted LU.
+  Mat3 full;
+  full << 500.0, -12.0, 30.0, -12.0, 9000.0, 45.0, 30.0, 45.0, 9500.0;
+  Mat3 slender = Vec3(150.0, 2.0e5, 2.0e5 + 1e-3).asDiagonal();
+  const Vec3 b(3.0, -70.0, 1200.0);
+  constexpr double k_solve_rel_tol = 1e-13;
+  for (const Mat3& a : {full, slender}) {
+    const Vec3 expected = a.fullPivLu().solve(b);
+    EXPECT_LT((solve_symmetric_3x3(a, b) - expected).norm(), k_solve_rel_tol * expected.norm());
+  }
+}
+
 }  // namespace
 }  // namespace simspace::dynamics

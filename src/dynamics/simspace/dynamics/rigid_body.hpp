@@ -39,6 +39,12 @@ inline Vec3 translational_acceleration_eci(const Mat3& dcm_eci_from_body, const 
   return dcm_eci_from_body * force_body_n / mass_kg + gravity_eci_m_s2;
 }
 
+/// The solution x of a x = b for a symmetric 3x3 matrix a (the inertia tensor: symmetric
+/// positive definite), by the adjugate over the determinant: 40 flops and no pivoting, exact
+/// to rounding for the well-conditioned tensors of rigid bodies (condition numbers below ~1e6
+/// lose at most ~1e-10 relative).
+Vec3 solve_symmetric_3x3(const Mat3& a, const Vec3& b);
+
 /// Angular acceleration [rad/s^2] in body axes: I^-1 (M - w x (I w) - I' w); pass a zero
 /// inertia_rate for I w' = M - w x (I w).
 /// inertia and its rate about the centre of mass in body axes [kg m^2, kg m^2/s]; omega is
