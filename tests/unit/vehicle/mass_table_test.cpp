@@ -10,6 +10,7 @@
 
 #include "rate_check.hpp"
 #include "simspace/core/error.hpp"
+#include "simspace/vehicle/attached_mass_model.hpp"
 #include "simspace/vehicle/vehicle.hpp"
 
 namespace simspace::vehicle {
@@ -138,6 +139,59 @@ TEST(StageMassTable, RejectsTablesNotCoveringTheTankAndIgnoredRigidData) {
         column("iyy", {0.0, 0.5e5, 1.0e5}, {-9.0e5, 6.0e5, 4.0e5}, interp::Method::lagrange2);
     v.stages[0].mass_table = t;
     EXPECT_THROW((void)Vehicle(v), InputError);
+  }
+}
+
+}  // namespace
+}  // namespace simspace::vehicle
+
+namespace simspace::vehicle {
+namespace {
+
+/// The tabulated launcher with an off-axis strap-on whose propellant body has a full tensor.
+VehicleConfig launcher_with_strap_on() {
+  VehicleConfig v = tabulated_launcher();
+  Mat3 prop_inertia;
+  prop_inertia << 2.0e3, -150.0, 40.0, -150.0, 3.0e4, 75.0, 40.0, 75.0, 3.1e4;
+  v.stages.push_back({"strap_on",
+                      {1.2e3, Vec3(6.0, 1.1, -0.4), Vec3(400.0, 5.0e3, 5.0e3).asDiagonal()},
+                      {1.0e4, Vec3(5.5, 1.1, -0.4), prop_inertia},
+                      {engine("strap_on_engine")}});
+  return v;
+}
+
+TEST(AttachedMassModel, MatchesThePartByPartSumsAndTheirRates) {
+  // Every configuration of the strap-on launcher (all attached, strap-on gone, the table
+  // stage gone), tanks full, part-burnt, empty and overshot, flowing or not: the linear
+  // precomputation gives the reference sums of Vehicle to rounding.
+  const Vehicle v(launcher_with_strap_on());
+  AttachedSet no_strap_on = v.all_attached();
+  no_strap_on.set_stage(2, false);
+  AttachedSet upper_only = v.all_attached();
+  upper_only.set_stage(0, false);
+  const std::vector<std::array<double, 3>> lefts = {
+      {1.0e5, 2.0e4, 1.0e4}, {3.3e4, 1.7e4, 2.5e3}, {0.0, 2.0e4, 0.0}, {-2.0, 5.0, -1.0}};
+  const std::array<double, 3> flow = {-400.0, -60.0, -35.0};
+  for (const AttachedSet& attached : {v.all_attached(), no_strap_on, upper_only}) {
+    const AttachedMassModel model(v, attached);
+    for (const auto& left : lefts) {
+      const MassProperties ref = v.mass_properties(left, attached);
+      const MassProperties got = model.mass_properties(left);
+      const double inertia_scale = ref.inertia_cg_body_kg_m2.norm();
+      EXPECT_NEAR(got.mass_kg, ref.mass_kg, k_rounding_rel * ref.mass_kg);
+      EXPECT_LT((got.cg_body_m - ref.cg_body_m).norm(), k_rounding_rel * 30.0);
+      EXPECT_LT((got.inertia_cg_body_kg_m2 - ref.inertia_cg_body_kg_m2).norm(),
+                k_rounding_rel * inertia_scale);
+      const MassPropertiesRate ref_rate =
+          v.mass_properties_rate(left, flow, attached, ref.mass_kg, ref.cg_body_m);
+      const MassPropertiesRate rate = model.rate(left, flow, ref.mass_kg, ref.cg_body_m);
+      EXPECT_NEAR(rate.mass_rate_kg_s, ref_rate.mass_rate_kg_s, 1e-9);
+      EXPECT_LT((rate.cg_rate_body_m_s - ref_rate.cg_rate_body_m_s).norm(), 1e-12);
+      // J' - M' P(C) cancels terms of ~mdot |C|^2 ~ 1e5 kg m^2/s: rounding is relative to them.
+      EXPECT_LT((rate.inertia_rate_body_kg_m2_s - ref_rate.inertia_rate_body_kg_m2_s).norm(),
+                k_rounding_rel * 1e6)
+          << ref_rate.inertia_rate_body_kg_m2_s;
+    }
   }
 }
 

@@ -16,6 +16,7 @@
 #include "simspace/dynamics/rigid_body.hpp"
 #include "simspace/math/frames.hpp"
 #include "simspace/math/rotations.hpp"
+#include "simspace/vehicle/attached_mass_model.hpp"
 
 namespace simspace::sim {
 namespace {
@@ -451,10 +452,14 @@ PhaseComputation::PhaseComputation(const FlightModel& model, const PhaseConfig& 
         ws.scalar(v.alpha_total) = inc.alpha_total_rad;
       });
 
+  // Parts are jettisoned only at phase transitions: the phase's attached configuration is
+  // fixed, and its mass model precomputed (vehicle::AttachedMassModel).
+  mass_model_ = std::make_unique<vehicle::AttachedMassModel>(veh, discrete.attached());
+  const vehicle::AttachedMassModel* mass_model = mass_model_.get();
   add("mass_properties", {v.propellant}, {v.mass, v.cg_body, v.inertia_body},
-      [v, &veh, ds](double, Workspace& ws) {
+      [v, &veh, mass_model](double, Workspace& ws) {
         const auto prop = ws.view(v.propellant).first(veh.tank_count());
-        const vehicle::MassProperties mp = veh.mass_properties(prop, ds->attached());
+        const vehicle::MassProperties mp = mass_model->mass_properties(prop);
         ws.scalar(v.mass) = mp.mass_kg;
         put3(ws, v.cg_body) = mp.cg_body_m;
         put33(ws, v.inertia_body) = mp.inertia_cg_body_kg_m2;
@@ -511,7 +516,7 @@ PhaseComputation::PhaseComputation(const FlightModel& model, const PhaseConfig& 
 
   if (six) {
     add("mass_rate", {v.propellant, v.propellant_rate, v.mass, v.cg_body}, {v.inertia_rate_body},
-        [v, &veh, ds](double, Workspace& ws) {
+        [v, &veh, mass_model](double, Workspace& ws) {
           const std::size_t n = veh.tank_count();
           const auto prop = ws.view(v.propellant).first(n);
           auto rate = ws.view(v.propellant_rate).first(n);
@@ -519,8 +524,8 @@ PhaseComputation::PhaseComputation(const FlightModel& model, const PhaseConfig& 
           for (std::size_t i = 0; i < n; ++i) dprop[i] = -rate[i];
           // The mass_properties block has the total mass and cg of this evaluation.
           const vehicle::MassPropertiesRate r =
-              veh.mass_properties_rate(prop, std::span<const double>(dprop.data(), n), ds->attached(),
-                                       ws.scalar(v.mass), get3(ws, v.cg_body));
+              mass_model->rate(prop, std::span<const double>(dprop.data(), n), ws.scalar(v.mass),
+                               get3(ws, v.cg_body));
           put33(ws, v.inertia_rate_body) = r.inertia_rate_body_kg_m2_s;
         });
     const auto control = phase.control;
@@ -621,6 +626,8 @@ PhaseComputation::PhaseComputation(const FlightModel& model, const PhaseConfig& 
   for (const auto& b : blocks_) ptrs.push_back(b.get());
   sequence_ = std::make_unique<Sequence>(ptrs, model.registry(), model.initially_known());
 }
+
+PhaseComputation::~PhaseComputation() = default;
 
 // ---------------------------------------------------------------------------------------------
 

@@ -14,6 +14,10 @@
 #include "simspace/sim/sequencer.hpp"
 #include "simspace/sim/variables.hpp"
 
+namespace simspace::vehicle {
+class AttachedMassModel;
+}  // namespace simspace::vehicle
+
 namespace simspace::sim {
 
 /// Handles of the flight variables. Names (and their units and frames) are listed by
@@ -78,12 +82,14 @@ class PhaseComputation {
  public:
   PhaseComputation(const FlightModel& model, const PhaseConfig& phase,
                    const DiscreteState& discrete);
+  ~PhaseComputation();
   const Sequence& sequence() const noexcept { return *sequence_; }
   /// The discrete state the blocks read (not owned; outlives the computation).
   const DiscreteState& discrete() const noexcept { return *discrete_; }
 
  private:
   const DiscreteState* discrete_;
+  std::unique_ptr<vehicle::AttachedMassModel> mass_model_;  ///< of the phase's attached parts
   std::vector<std::unique_ptr<Block>> blocks_;
   std::unique_ptr<Sequence> sequence_;
 };
