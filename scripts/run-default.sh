@@ -6,7 +6,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="${1:-$root/out/default}"
-"$root/scripts/setup.sh" release
+"$root/scripts/setup.sh" release simspace  # the program only: no tests, no benchmarks
 mkdir -p "$out"
 sim="$root/build/release/apps/simspace/simspace"
 "$sim" run "$root/examples/slv3/mission.yaml" -o "$out"

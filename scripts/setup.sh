@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages simspace needs (only those missing), then configures and
 # builds one CMake preset. Idempotent: a second run installs nothing and rebuilds only changes.
-#   scripts/setup.sh [preset]      preset: release (default), debug, asan
+#   scripts/setup.sh [preset [target...]]   preset: release (default), debug, asan; targets:
+#                                           only these (default: everything of the preset)
 set -euo pipefail
 preset="${1:-release}"
+targets=("${@:2}")
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 packages=(
@@ -27,4 +29,8 @@ fi
 
 cd "$root"
 cmake --preset "$preset" >/dev/null
-cmake --build --preset "$preset"
+if ((${#targets[@]})); then
+  cmake --build --preset "$preset" --target "${targets[@]}"
+else
+  cmake --build --preset "$preset"
+fi
