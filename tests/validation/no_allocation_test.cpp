@@ -22,13 +22,23 @@ std::atomic<bool> g_counting{false};
 std::atomic<long> g_allocations{0};
 }  // namespace
 
-void* operator new(std::size_t size) {
+#if defined(__SANITIZE_ADDRESS__)
+// AddressSanitizer brings its own allocator, which a replaced operator new would bypass for
+// part of the program: the count is taken in the other builds only.
+constexpr bool k_counting_available = false;
+#else
+constexpr bool k_counting_available = true;
+
+// Out of line: inlined into its callers, GCC's -Wmismatched-new-delete would see free() of a
+// pointer from operator new (which is malloc here: the pair matches).
+[[gnu::noinline]] void* operator new(std::size_t size) {
   if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 namespace simspace {
 namespace {
@@ -71,12 +81,14 @@ struct Slv3AtThirtySeconds {
 std::vector<double>* volatile g_sink = nullptr;
 
 TEST(NoAllocation, TheCounterCountsAnAllocation) {
+  if (!k_counting_available) GTEST_SKIP() << "AddressSanitizer build: allocations not counted";
   const long n = allocations_of([] { g_sink = new std::vector<double>(16, 1.0); });
   delete g_sink;
   EXPECT_EQ(n, 2);  // the vector object and its buffer
 }
 
 TEST(NoAllocation, RightHandSideAndStepsOfAFlightPhase) {
+  if (!k_counting_available) GTEST_SKIP() << "AddressSanitizer build: allocations not counted";
   for (const std::vector<std::string>& overrides :
        {std::vector<std::string>{}, std::vector<std::string>{"simulation.dof=3"}}) {
     const Slv3AtThirtySeconds f(overrides);
