@@ -189,6 +189,40 @@ vehicle::AeroInput aero_input(const FlightVariables& v, const Workspace& ws, boo
   return in;
 }
 
+/// The incidence rates (eq. 15) from the total translational acceleration and the wind's
+/// change along the path (dynamics::incidence_rates), for the moment's incidence-rate terms.
+template <typename Add>
+void add_incidence_rates(const FlightModel& model, Add& add) {
+  const FlightVariables& v = model.vars();
+  const double omega_e = model.mission().environment.rotation_rate_rad_s;
+  add("incidence_rates",
+      {v.r_eci, v.v_eci, v.v_ned, v.altitude, v.wind_ned, v.dcm_ned_from_eci, v.dcm_body_from_eci,
+       v.omega_body, v.mass, v.gravity_eci, v.thrust_force_body, v.aero_force_body,
+       v.control_force_body, v.jet_force_body},
+      {v.wind_rate_ned, v.incidence_rates},
+      [v, omega_e, wind = model.mission().environment.wind](double t, Workspace& ws) {
+        const double climb_m_s = -get3(ws, v.v_ned).z();
+        const Vec3 wind_rate =
+            wind ? wind->rate_ned_m_s2(ws.scalar(v.altitude), climb_m_s, t) : Vec3::Zero();
+        dynamics::IncidenceRateInput in;
+        in.dcm_body_from_eci = get33(ws, v.dcm_body_from_eci);
+        in.dcm_ned_from_eci = get33(ws, v.dcm_ned_from_eci);
+        in.r_eci_m = get3(ws, v.r_eci);
+        in.v_eci_m_s = get3(ws, v.v_eci);
+        in.accel_eci_m_s2 = dynamics::translational_acceleration_eci(
+            in.dcm_body_from_eci.transpose(), non_gravitational_force_body(v, ws, true),
+            ws.scalar(v.mass), get3(ws, v.gravity_eci));
+        in.omega_body_rad_s = get3(ws, v.omega_body);
+        in.wind_ned_m_s = get3(ws, v.wind_ned);
+        in.wind_rate_ned_m_s2 = wind_rate;
+        in.earth_rate_rad_s = omega_e;
+        const dynamics::IncidenceRates r = dynamics::incidence_rates(in);
+        put3(ws, v.wind_rate_ned) = wind_rate;
+        put3(ws, v.incidence_rates) =
+            Vec3(r.alpha_p_dot_rad_s, r.alpha_y_dot_rad_s, r.beta_dot_rad_s);
+      });
+}
+
 /// The aerodynamic blocks of a phase. A model whose moment depends on the incidence rates
 /// (eq. 15; AeroModel::uses_incidence_rates) is flown in 6-DOF as three blocks, so that the
 /// rates come from the acceleration the force causes without an algebraic loop: the force and
@@ -234,33 +268,7 @@ void add_aerodynamics(const FlightModel& model, const PhaseConfig& phase, Add& a
   }
   add("aerodynamics", reads,
       {v.aero_force_body, v.aero_moment_rate_free_body, v.aero_moment_per_rate}, evaluate);
-  const double omega_e = model.mission().environment.rotation_rate_rad_s;
-  add("incidence_rates",
-      {v.r_eci, v.v_eci, v.v_ned, v.altitude, v.wind_ned, v.dcm_ned_from_eci, v.dcm_body_from_eci,
-       v.omega_body, v.mass, v.gravity_eci, v.thrust_force_body, v.aero_force_body,
-       v.control_force_body, v.jet_force_body},
-      {v.wind_rate_ned, v.incidence_rates},
-      [v, omega_e, wind = model.mission().environment.wind](double t, Workspace& ws) {
-        const double climb_m_s = -get3(ws, v.v_ned).z();
-        const Vec3 wind_rate =
-            wind ? wind->rate_ned_m_s2(ws.scalar(v.altitude), climb_m_s, t) : Vec3::Zero();
-        dynamics::IncidenceRateInput in;
-        in.dcm_body_from_eci = get33(ws, v.dcm_body_from_eci);
-        in.dcm_ned_from_eci = get33(ws, v.dcm_ned_from_eci);
-        in.r_eci_m = get3(ws, v.r_eci);
-        in.v_eci_m_s = get3(ws, v.v_eci);
-        in.accel_eci_m_s2 = dynamics::translational_acceleration_eci(
-            in.dcm_body_from_eci.transpose(), non_gravitational_force_body(v, ws, true),
-            ws.scalar(v.mass), get3(ws, v.gravity_eci));
-        in.omega_body_rad_s = get3(ws, v.omega_body);
-        in.wind_ned_m_s = get3(ws, v.wind_ned);
-        in.wind_rate_ned_m_s2 = wind_rate;
-        in.earth_rate_rad_s = omega_e;
-        const dynamics::IncidenceRates r = dynamics::incidence_rates(in);
-        put3(ws, v.wind_rate_ned) = wind_rate;
-        put3(ws, v.incidence_rates) =
-            Vec3(r.alpha_p_dot_rad_s, r.alpha_y_dot_rad_s, r.beta_dot_rad_s);
-      });
+  add_incidence_rates(model, add);
   add("aero_moment", {v.aero_moment_rate_free_body, v.aero_moment_per_rate, v.incidence_rates},
       {v.aero_moment_body}, [v](double, Workspace& ws) {
         put3(ws, v.aero_moment_body) = get3(ws, v.aero_moment_rate_free_body) +
