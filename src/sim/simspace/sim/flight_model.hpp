@@ -20,8 +20,9 @@ class AttachedMassModel;
 
 namespace simspace::sim {
 
-/// Handles of the flight variables. Names (and their units and frames) are listed by
-/// `simspace plan` and documented in docs/flight-variables.md.
+/// Handles of the flight variables. Each is declared with its name, SI unit and a description
+/// naming its frame (declare() in flight_model.cpp); `simspace plan` lists what every block
+/// reads and writes.
 struct FlightVariables {
   // integrator state (known at the start of every evaluation: the set I_0 of §2.6)
   VarId t_phase, r_eci, v_eci, q_body_from_eci, omega_body, propellant, gimbal;
