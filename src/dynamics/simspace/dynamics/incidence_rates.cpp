@@ -19,7 +19,15 @@ Vec3 ned_frame_rate_eci(const Mat3& dcm_ned_from_eci, const Vec3& v_ground_ned_m
   return omega_earth + dcm_ned_from_eci.transpose() * transport_ned;
 }
 
-Vec3 air_velocity_rate_body(const IncidenceRateInput& in) {
+namespace {
+
+/// The air-relative velocity in body axes and its rate (incidence_rates.hpp).
+struct AirVelocityBody {
+  Vec3 v_m_s;
+  Vec3 rate_m_s2;
+};
+
+AirVelocityBody air_velocity_body(const IncidenceRateInput& in) {
   const Mat3& c_ned_eci = in.dcm_ned_from_eci;
   const Vec3 omega_earth(0.0, 0.0, in.earth_rate_rad_s);
   const Vec3 v_ground = earth_relative_velocity_eci(in.r_eci_m, in.v_eci_m_s, in.earth_rate_rad_s);
@@ -28,14 +36,22 @@ Vec3 air_velocity_rate_body(const IncidenceRateInput& in) {
   const Vec3 wind = c_ned_eci.transpose() * in.wind_ned_m_s;
   const Vec3 d_v_air = in.accel_eci_m_s2 - omega_earth.cross(in.v_eci_m_s) -
                        c_ned_eci.transpose() * in.wind_rate_ned_m_s2 - omega_ned.cross(wind);
-  const Vec3 v_air_body = in.dcm_body_from_eci * (v_ground - wind);
-  return in.dcm_body_from_eci * d_v_air - in.omega_body_rad_s.cross(v_air_body);
+  AirVelocityBody out;
+  out.v_m_s = in.dcm_body_from_eci * (v_ground - wind);
+  out.rate_m_s2 = in.dcm_body_from_eci * d_v_air - in.omega_body_rad_s.cross(out.v_m_s);
+  return out;
+}
+
+}  // namespace
+
+Vec3 air_velocity_rate_body(const IncidenceRateInput& in) {
+  return air_velocity_body(in).rate_m_s2;
 }
 
 IncidenceRates incidence_rates(const IncidenceRateInput& in) {
-  const Vec3 v_ground = earth_relative_velocity_eci(in.r_eci_m, in.v_eci_m_s, in.earth_rate_rad_s);
-  const Vec3 vb = in.dcm_body_from_eci * (v_ground - in.dcm_ned_from_eci.transpose() * in.wind_ned_m_s);
-  const Vec3 db = air_velocity_rate_body(in);
+  const AirVelocityBody air = air_velocity_body(in);
+  const Vec3& vb = air.v_m_s;
+  const Vec3& db = air.rate_m_s2;
   const double u = vb.x(), v = vb.y(), w = vb.z();
   const double du = db.x(), dv = db.y(), dw = db.z();
   IncidenceRates out;
