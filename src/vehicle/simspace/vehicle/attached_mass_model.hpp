@@ -47,16 +47,19 @@ class AttachedMassModel {
     Vec3 cg_body_m;
     Mat3 inertia_origin_per_kg;  ///< K_s [m^2]
   };
-  struct Sums {
-    double mass_kg = 0.0;
-    Vec3 first_moment_kg_m = Vec3::Zero();
-    Mat3 inertia_origin_kg_m2 = Mat3::Zero();
+  /// The rates M', F' and J'.
+  struct Rates {
+    double mass_kg_s = 0.0;
+    Vec3 first_moment_kg_m_s = Vec3::Zero();
+    Mat3 inertia_origin_kg_m2_s = Mat3::Zero();
   };
 
   double left_kg(const Tank& tank, std::span<const double> propellant_left_kg) const;
+  /// Stage `s` (with a mass table) with `left` kg in [0, capacity]: the whole stage as one part.
+  MassProperties table_stage(std::size_t s, double left) const;
 
   const Vehicle* vehicle_;
-  Sums fixed_;                          ///< M0, F0, J0: dry structures and items
+  MassAccumulator fixed_;               ///< M0, F0, J0: dry structures and items
   std::vector<Tank> tanks_;             ///< attached stages of the linear model with propellant
   std::vector<std::size_t> table_stages_;  ///< attached stages with a mass table
 };

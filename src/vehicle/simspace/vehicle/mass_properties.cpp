@@ -43,6 +43,13 @@ void MassAccumulator::add(const MassProperties& part) {
       part.inertia_cg_body_kg_m2 + parallel_axis_term(part.mass_kg, part.cg_body_m);
 }
 
+void MassAccumulator::add_scaled(double mass_kg, const Vec3& cg_body_m,
+                                 const Mat3& inertia_origin_per_kg) {
+  mass_kg_ += mass_kg;
+  first_moment_kg_m_ += mass_kg * cg_body_m;
+  inertia_origin_kg_m2_ += mass_kg * inertia_origin_per_kg;
+}
+
 MassProperties MassAccumulator::result() const {
   MassProperties out;
   if (!(mass_kg_ > 0.0)) {

@@ -55,6 +55,10 @@ class MassAccumulator {
  public:
   /// Adds a rigid component (mass >= 0, inertia about its own cg).
   void add(const MassProperties& part);
+  /// Adds `mass_kg` of a body that scales with its mass: its cg `cg_body_m` [m] is fixed and
+  /// its inertia about the body origin is `mass_kg` times `inertia_origin_per_kg` [m^2]
+  /// (StageConfig's propellant body: I_full / m_full + P(cg)).
+  void add_scaled(double mass_kg, const Vec3& cg_body_m, const Mat3& inertia_origin_per_kg);
   /// Total mass added so far [kg].
   double mass_kg() const noexcept { return mass_kg_; }
   /// The assembly: total mass, combined cg and inertia about it. A massless assembly returns
