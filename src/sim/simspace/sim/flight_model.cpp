@@ -148,13 +148,13 @@ FlightVariables declare(VariableRegistry& reg, bool six_dof, int tanks) {
 }
 
 /// Time since ignition [s] of a motor ignited at t_ign_s, evaluated at t_s. A solid motor's
-/// burnout is scheduled by the run at t_ign_s + burn time, computed as here; at that instant
+/// burnout is scheduled by the run at SolidMotor::burnout_time_s, as here; at that instant
 /// t_s - t_ign_s may round one unit above the burn time, which would read as burned out. Up to
 /// the scheduled instant the time is therefore capped at the burn time.
 double time_since_ignition_s(const vehicle::Motor& motor, double t_s, double t_ign_s) {
   const double elapsed_s = t_s - t_ign_s;
   const vehicle::SolidMotor* solid = motor.solid();
-  if (!solid || t_s > t_ign_s + solid->burn_time_s()) return elapsed_s;
+  if (!solid || t_s > solid->burnout_time_s(t_ign_s)) return elapsed_s;
   return std::min(elapsed_s, solid->burn_time_s());
 }
 
@@ -640,7 +640,11 @@ PhaseComputation::~PhaseComputation() = default;
 // ---------------------------------------------------------------------------------------------
 
 FlightSystem::FlightSystem(const FlightModel& model)
-    : model_(model), ws_(model.registry()), memo_x_(VecX::Zero(model.layout().size)) {}
+    : model_(model),
+      ws_(model.registry()),
+      // The derivatives are the last variables declared: one contiguous range (declare()).
+      derivatives_offset_(model.registry().offset(model.vars().d_r)),
+      memo_x_(VecX::Zero(model.layout().size)) {}
 
 void FlightSystem::set_phase(const PhaseComputation* phase, double phase_start_s) {
   phase_ = phase;
@@ -677,11 +681,9 @@ void FlightSystem::evaluate(double t, const VecX& x) {
   memo_valid_ = false;  // stays so if the sequence throws part-way
   load(t, x);
   phase_->sequence().run(t, ws_);
-  // The derivatives are the last variables declared: one contiguous range (declare()).
-  const std::size_t first = model_.registry().offset(model_.vars().d_r);
-  const std::size_t total = model_.registry().total_size();
-  for (std::size_t i = first; i < total; ++i) {
-    if (!std::isfinite(ws_.values()[i])) [[unlikely]] {
+  const std::span<const double> values = ws_.values();
+  for (std::size_t i = derivatives_offset_; i < values.size(); ++i) {
+    if (!std::isfinite(values[i])) [[unlikely]] {
       check_finite(t);
       throw NumericalError(fmt::format("non-finite derivative at t = {} s", t));
     }

@@ -129,6 +129,7 @@ class FlightSystem final : public ode::System {
   void load(double t, const VecX& x);
   const FlightModel& model_;
   Workspace ws_;
+  std::size_t derivatives_offset_;  // first workspace slot of the derivatives (to the end)
   const PhaseComputation* phase_ = nullptr;
   double phase_start_s_ = 0.0;
   bool memo_valid_ = false;  // ws_ holds the values at (memo_t_s_, memo_x_)

@@ -55,11 +55,12 @@ Mat3 initial_attitude(const FlightModel& model) {
          math::dcm_ecef_from_eci(model.rotation_angle_rad(0.0));
 }
 
-/// What an event means to the run.
+/// What an event means to the run: the EventRecord it becomes, less its time and sample.
 struct EventTag {
-  enum class Kind { phase_end, motor_burnout, ground_impact } kind = Kind::phase_end;
-  std::string name;  ///< as reported, e.g. "end.altitude", "burnout(stage1_motor)"
-  int motor = -1;    ///< the motor that burns out, if any
+  EventKind kind = EventKind::end_condition;
+  bool ends_phase = false;  ///< an end condition of the phase (a burnout may be one)
+  std::string name;         ///< as reported, e.g. "end.altitude", "burnout(stage1_motor)"
+  int motor = -1;           ///< the motor that burns out, if any
 };
 
 /// A known-in-advance instant (a time end condition, a solid motor's end of burn): the
@@ -90,9 +91,10 @@ std::string burnout_name(const vehicle::Vehicle& veh, std::size_t i) {
 void add_burnout(const FlightModel& model, const DiscreteState& ds, std::size_t i, EventTag tag,
                  PhaseEvents& out) {
   const vehicle::Vehicle& veh = *model.mission().vehicle;
+  tag.kind = EventKind::burnout;
   tag.motor = static_cast<int>(i);
   if (const auto* solid = veh.motor(i).solid()) {
-    out.scheduled.push_back({ds.ignition_time_s(i) + solid->burn_time_s(), std::move(tag)});
+    out.scheduled.push_back({solid->burnout_time_s(ds.ignition_time_s(i)), std::move(tag)});
     return;
   }
   const int k = model.layout().propellant + static_cast<int>(veh.motor_tank(i));
@@ -127,7 +129,7 @@ PhaseEvents make_events(FlightSystem& system, const PhaseConfig& phase, const Di
   std::vector<char> burnout_is_phase_end(veh.motor_count(), 0);
   for (const EndCondition& c : phase.end) {
     using K = EndCondition::Kind;
-    const EventTag tag{EventTag::Kind::phase_end, c.label.empty() ? "end" : c.label, -1};
+    const EventTag tag{EventKind::end_condition, true, c.label.empty() ? "end" : c.label, -1};
     const double value = c.value;
     const ode::Direction dir = c.direction;
     switch (c.kind) {
@@ -198,12 +200,12 @@ PhaseEvents make_events(FlightSystem& system, const PhaseConfig& phase, const Di
   // right-hand side, and the integration restarts there.
   for (std::size_t i = 0; i < veh.motor_count(); ++i) {
     if (is_burning(veh, ds, i) && !burnout_is_phase_end[i]) {
-      add_burnout(model, ds, i, {EventTag::Kind::motor_burnout, burnout_name(veh, i), -1}, out);
+      add_burnout(model, ds, i, {EventKind::burnout, false, burnout_name(veh, i), -1}, out);
     }
   }
   if (m.simulation.stop_at_ground_impact) {
     add({"ground_impact", scalar_at(v.altitude), ode::Direction::falling},
-        {EventTag::Kind::ground_impact, "ground_impact", -1});
+        {EventKind::ground_impact, false, "ground_impact", -1});
   }
   return out;
 }
@@ -332,28 +334,7 @@ RunResult run_mission(const FlightModel& model, const RunOptions& options) {
         t = r.t;
         x = r.x;
 
-        std::vector<EventTag> happened;
-        if (r.reason == ode::IntegrateResult::Reason::event ||
-            r.reason == ode::IntegrateResult::Reason::reached_end) {
-          if (r.reason == ode::IntegrateResult::Reason::event) {
-            happened.push_back(ev.tags[static_cast<std::size_t>(r.event_index)]);
-          }
-          // Every scheduled instant this call reached happened too, also when a located event
-          // ended the call on (or within the event tolerance of) that instant.
-          const double reach = t + m.simulation.event_time_tol_s;
-          for (const Scheduled& s : ev.scheduled) {
-            if (s.t_s > t_call && s.t_s <= reach) {
-              happened.push_back(s.tag);
-            }
-          }
-          if (happened.empty()) {
-            result.reason = StopReason::max_time;
-            result.message = fmt::format("maximum time {} s reached in phase '{}'", t, phase.name);
-            record_event(phase.name, "max_time", EventKind::max_time);
-            stopped = true;
-            break;
-          }
-        } else {
+        if (r.reason == ode::IntegrateResult::Reason::max_steps) {
           result.reason = StopReason::numerical;
           result.message =
               fmt::format("step limit reached at t = {} s in phase '{}'", t, phase.name);
@@ -361,26 +342,38 @@ RunResult run_mission(const FlightModel& model, const RunOptions& options) {
           stopped = true;
           break;
         }
+        std::vector<EventTag> happened;
+        if (r.reason == ode::IntegrateResult::Reason::event) {
+          happened.push_back(ev.tags[static_cast<std::size_t>(r.event_index)]);
+        }
+        // Every scheduled instant this call reached happened too, also when a located event
+        // ended the call on (or within the event tolerance of) that instant.
+        const double reach = t + m.simulation.event_time_tol_s;
+        for (const Scheduled& s : ev.scheduled) {
+          if (s.t_s > t_call && s.t_s <= reach) happened.push_back(s.tag);
+        }
+        if (happened.empty()) {
+          result.reason = StopReason::max_time;
+          result.message = fmt::format("maximum time {} s reached in phase '{}'", t, phase.name);
+          record_event(phase.name, "max_time", EventKind::max_time);
+          stopped = true;
+          break;
+        }
         // Burnouts first (several may coincide), then a phase end or the stop.
         std::stable_partition(happened.begin(), happened.end(), [](const EventTag& tag) {
-          return tag.kind == EventTag::Kind::motor_burnout;
+          return tag.kind == EventKind::burnout && !tag.ends_phase;
         });
         for (const EventTag& tag : happened) {
           if (tag.motor >= 0) ds.shut_down(static_cast<std::size_t>(tag.motor));
         }
         for (const EventTag& tag : happened) {
-          const EventKind kind = tag.motor >= 0 ? EventKind::burnout
-                                 : tag.kind == EventTag::Kind::ground_impact
-                                     ? EventKind::ground_impact
-                                     : EventKind::end_condition;
-          record_event(phase.name, tag.name, kind, tag.kind == EventTag::Kind::phase_end,
-                       tag.motor);
-          if (tag.kind == EventTag::Kind::ground_impact) {
+          record_event(phase.name, tag.name, tag.kind, tag.ends_phase, tag.motor);
+          if (tag.kind == EventKind::ground_impact) {
             result.reason = StopReason::ground_impact;
             result.message =
                 fmt::format("ground impact at t = {:.6f} s in phase '{}'", t, phase.name);
             stopped = true;
-          } else if (tag.kind == EventTag::Kind::phase_end) {
+          } else if (tag.ends_phase) {
             phase_done = true;
             if (p + 1 == m.phases.size()) {
               result.reason = StopReason::completed;

@@ -98,6 +98,12 @@ class SolidMotor {
   const std::string& name() const noexcept { return config_.name; }    ///< motor name
   const SolidMotorConfig& config() const noexcept { return config_; }  ///< the input
   double burn_time_s() const noexcept { return burn_time_s_; }  ///< last curve breakpoint [s]
+  /// Mission time of the burnout of a motor ignited at `ignition_time_s` [s]. The one
+  /// expression for it: the run schedules the burnout there and the flight caps the time since
+  /// ignition up to it, and both must round alike.
+  double burnout_time_s(double ignition_time_s) const noexcept {
+    return ignition_time_s + burn_time_s_;
+  }
   /// Integral of the curve (impulse at the design pressure) [N s].
   double design_total_impulse_Ns() const noexcept { return total_impulse_Ns_; }
   /// Vacuum impulse I_total + P_des A_e t_burn [N s].
