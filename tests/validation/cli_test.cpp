@@ -177,7 +177,8 @@ TEST_F(CliTest, PlanShowsBlockOrder) {
   const Outcome r = run_cli(cat("plan ", q(mission)));
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("earth_position"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("equations_of_motion"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("translational_motion"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("rotational_motion"), std::string::npos) << r.output;
 }
 
 TEST_F(CliTest, OptimizeLevel1StagingWritesTheStagesAndSummary) {

@@ -8,51 +8,27 @@
 
 #include "simspace/math/types.hpp"
 #include "simspace/ode/system.hpp"
-#include "simspace/sim/block.hpp"
-#include "simspace/sim/discrete_state.hpp"
+#include "simspace/dynamics/flight_variables.hpp"
+#include "simspace/flow/block.hpp"
+#include "simspace/flow/discrete_state.hpp"
+#include "simspace/flow/sequencer.hpp"
+#include "simspace/flow/variables.hpp"
 #include "simspace/sim/mission.hpp"
-#include "simspace/sim/sequencer.hpp"
-#include "simspace/sim/variables.hpp"
-
-namespace simspace::vehicle {
-class AttachedMassModel;
-}  // namespace simspace::vehicle
+#include "simspace/sim/motion_model.hpp"
 
 namespace simspace::sim {
 
-/// Handles of the flight variables. Each is declared with its name, SI unit and a description
-/// naming its frame (declare() in flight_model.cpp); `simspace plan` lists what every block
-/// reads and writes.
-struct FlightVariables {
-  // integrator state (known at the start of every evaluation: the set I_0 of §2.6)
-  VarId t_phase, r_eci, v_eci, q_body_from_eci, omega_body, propellant, gimbal;
-  // earth-relative kinematics
-  VarId r_ecef, v_ecef, latitude, longitude, altitude, dcm_ned_from_eci, v_ned;
-  // atmosphere, wind, air data
-  VarId temperature, pressure, density, speed_of_sound, wind_ned, v_air_ned, airspeed, mach, qbar;
-  // attitude and incidence
-  VarId dcm_body_from_eci, v_air_body, alpha, beta, alpha_p, alpha_y, alpha_total, omega_air_body;
-  // mass and propulsion
-  VarId mass, cg_body, inertia_body, inertia_rate_body, thrust_force_body, thrust_moment_body,
-      thrust, mass_flow, jet_exit_body, propellant_rate;
-  // forces and moments
-  VarId aero_force_body, aero_moment_body, aero_moment_rate_free_body, aero_moment_per_rate,
-      wind_rate_ned, incidence_rates, gravity_eci, cmd_dcm_body_from_eci, cmd_omega_body,
-      control_force_body, control_moment_body, jet_force_body, jet_moment_body;
-  // derivatives
-  VarId d_r, d_v, d_q, d_omega, d_propellant, d_gimbal;
-};
+// The flight's vocabulary and workspace types, by their short names in sim.
+using dynamics::FlightVariables;
+using flow::Block;
+using flow::DiscreteState;
+using flow::Sequence;
+using flow::VariableRegistry;
+using flow::VarId;
+using flow::Workspace;
 
-/// Layout of the integrator state vector (docs/conventions.md).
-struct StateLayout {
-  int r = 0, v = 3, q = -1, omega = -1, propellant = 6;
-  int tanks = 0;
-  int gimbal = -1;  ///< 6-DOF: gimbal pitch and yaw angles [rad] of the thrust-vector actuator
-  int size = 6;
-};
-
-/// The immutable part of a flight: mission, variables and state layout. One per mission;
-/// shared by every run of it.
+/// The immutable part of a flight: mission, motion model, variables and state layout. One per
+/// mission; shared by every run of it.
 class FlightModel {
  public:
   explicit FlightModel(std::shared_ptr<const MissionConfig> mission);
@@ -61,6 +37,10 @@ class FlightModel {
   const VariableRegistry& registry() const noexcept { return registry_; }
   const FlightVariables& vars() const noexcept { return vars_; }
   const StateLayout& layout() const noexcept { return layout_; }
+  /// The integrated variables and where they sit in the state vector.
+  const std::vector<StateSlot>& slots() const noexcept { return slots_; }
+  /// What differs between a 3-DOF and a 6-DOF flight (motion_model.hpp).
+  const MotionModel& motion() const noexcept { return *motion_; }
   bool six_dof() const noexcept { return mission_->simulation.dof == Dof::six; }
   /// The variables with values at the start of every evaluation (integrator state, clock).
   const std::vector<VarId>& initially_known() const noexcept { return initially_known_; }
@@ -71,9 +51,11 @@ class FlightModel {
 
  private:
   std::shared_ptr<const MissionConfig> mission_;
+  std::unique_ptr<const MotionModel> motion_;
   VariableRegistry registry_;
   FlightVariables vars_;
   StateLayout layout_;
+  std::vector<StateSlot> slots_;
   std::vector<VarId> initially_known_;
   Mat3 dcm_launch_i_from_eci_ = Mat3::Identity();
 };
@@ -90,8 +72,7 @@ class PhaseComputation {
 
  private:
   const DiscreteState* discrete_;
-  std::unique_ptr<vehicle::AttachedMassModel> mass_model_;  ///< of the phase's attached parts
-  std::vector<std::unique_ptr<Block>> blocks_;
+  BlockList blocks_;
   std::unique_ptr<Sequence> sequence_;
 };
 
@@ -134,7 +115,7 @@ class FlightSystem final : public ode::System {
   double phase_start_s_ = 0.0;
   bool memo_valid_ = false;  // ws_ holds the values at (memo_t_s_, memo_x_)
   double memo_t_s_ = 0.0;
-  std::uint64_t memo_version_ = 0;  // DiscreteState::version of the memo
+  std::uint64_t memo_version_ = 0;  // DiscreteState::version of the memo (ws_.discrete())
   VecX memo_x_;  // sized once, at construction
 };
 

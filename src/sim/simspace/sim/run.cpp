@@ -46,15 +46,6 @@ void apply_transitions(const vehicle::Vehicle& veh, const PhaseConfig& phase, do
 }
 
 /// The attitude at the start of the first phase, from the initial conditions.
-Mat3 initial_attitude(const FlightModel& model) {
-  const MissionConfig& m = model.mission();
-  const auto& ic = m.initial;
-  const Mat3 c_body_ned =
-      math::dcm_from_euler321(ic.euler_ned_rad[0], ic.euler_ned_rad[1], ic.euler_ned_rad[2]);
-  return c_body_ned * math::dcm_ned_from_ecef(ic.position.lat_rad, ic.position.lon_rad) *
-         math::dcm_ecef_from_eci(model.rotation_angle_rad(0.0));
-}
-
 /// What an event means to the run: the EventRecord it becomes, less its time and sample.
 struct EventTag {
   EventKind kind = EventKind::end_condition;
@@ -271,17 +262,8 @@ RunResult run_mission(const FlightModel& model, const RunOptions& options) {
   bool stopped = false;
   for (std::size_t p = 0; p < m.phases.size() && !stopped; ++p) {
     const PhaseConfig& phase = m.phases[p];
-    Mat3 dcm_at_start;
-    if (model.six_dof()) {
-      x.segment<4>(layout.q).normalize();
-      const Quat q(x[layout.q], x[layout.q + 1], x[layout.q + 2], x[layout.q + 3]);
-      dcm_at_start = math::dcm_from_quat(q);
-    } else if (p == 0) {
-      dcm_at_start = initial_attitude(model);
-    } else {
-      dcm_at_start =
-          Eigen::Map<const Mat3>(system.workspace().view(model.vars().dcm_body_from_eci).data());
-    }
+    const Mat3 dcm_at_start =
+        model.motion().phase_start_attitude(model, p, x, system.workspace());
     ds.begin_phase(p, t, dcm_at_start);
     apply_transitions(veh, phase, t, ds);
     const PhaseComputation computation(model, phase, ds);

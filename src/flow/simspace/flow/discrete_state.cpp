@@ -1,8 +1,8 @@
-#include "simspace/sim/discrete_state.hpp"
+#include "simspace/flow/discrete_state.hpp"
 
 #include <limits>
 
-namespace simspace::sim {
+namespace simspace::flow {
 
 DiscreteState::DiscreteState(const vehicle::Vehicle& vehicle)
     : attached_(vehicle.all_attached()),
@@ -37,4 +37,4 @@ void DiscreteState::begin_phase(std::size_t phase, double t_s, const Mat3& dcm_b
   ++version_;
 }
 
-}  // namespace simspace::sim
+}  // namespace simspace::flow

@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "simspace/sim/block.hpp"
-#include "simspace/sim/variables.hpp"
+#include "simspace/flow/block.hpp"
+#include "simspace/flow/variables.hpp"
 
-namespace simspace::sim {
+namespace simspace::flow {
 
 /// A block as the sequencer sees it: a name and the names of the variables it reads and writes
 /// (the set S_j of §2.6 is reads ∪ writes). A variable listed twice in one list counts once.
@@ -99,4 +99,4 @@ class Sequence {
   std::size_t total_size_ = 0;
 };
 
-}  // namespace simspace::sim
+}  // namespace simspace::flow

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "simspace/sim/variables.hpp"
+#include "simspace/flow/variables.hpp"
 
-namespace simspace::sim {
+namespace simspace::flow {
 
 /// A block of the per-step computation. A derived class calls declare_read/declare_write from
 /// its constructor only (the sequence is planned from these declarations once, so declaring
@@ -59,4 +59,4 @@ class Block {
   std::size_t variables_needed_ = 0;  // 1 + the largest declared index: the workspace minimum
 };
 
-}  // namespace simspace::sim
+}  // namespace simspace::flow

@@ -1,4 +1,4 @@
-#include "simspace/sim/sequencer.hpp"
+#include "simspace/flow/sequencer.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -8,7 +8,7 @@
 
 #include "simspace/core/error.hpp"
 
-namespace simspace::sim {
+namespace simspace::flow {
 
 namespace {
 
@@ -377,7 +377,7 @@ std::vector<BlockSignature> signatures(std::span<const Block* const> blocks,
 
 Sequence::Sequence(std::span<const Block* const> blocks, const VariableRegistry& registry,
                    std::span<const VarId> initially_known)
-    : signatures_(sim::signatures(blocks, registry)),
+    : signatures_(flow::signatures(blocks, registry)),
       variable_count_(registry.count()),
       total_size_(registry.total_size()) {
   std::set<std::string> known;
@@ -398,4 +398,4 @@ void Sequence::run(double t_s, Workspace& ws) const {
   for (const Block* block : ordered_) block->evaluate(t_s, ws);
 }
 
-}  // namespace simspace::sim
+}  // namespace simspace::flow

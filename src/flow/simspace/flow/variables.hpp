@@ -10,7 +10,9 @@
 #include <string_view>
 #include <vector>
 
-namespace simspace::sim {
+namespace simspace::flow {
+
+class DiscreteState;
 
 /// Handle to one variable of a VariableRegistry: its position in declaration order. Cheap to
 /// copy; meaningful only with the registry (or a Workspace built from it) that issued it.
@@ -85,13 +87,24 @@ class VariableRegistry {
   std::size_t total_size_ = 0;
 };
 
-/// The values of every variable of one registry in one flat array, allocated once at
-/// construction; no accessor allocates. Every value starts as quiet NaN so that a variable
-/// read before anything wrote it (a missing initial value) shows up in the results.
+/// The context of one flight's evaluations: the values of every variable of one registry in
+/// one flat array, allocated once at construction (no accessor allocates), and the discrete
+/// state the blocks read (attached parts, ignitions, cut-offs, the phase), whose version the
+/// flight's memo compares. Every value starts as quiet NaN so that a variable read before
+/// anything wrote it (a missing initial value) shows up in the results.
 class Workspace {
  public:
   /// A workspace laid out as `registry` is (the registry need not outlive it).
   explicit Workspace(const VariableRegistry& registry);
+
+  /// Sets the discrete state the blocks read (not owned: it outlives the evaluations).
+  void set_discrete(const DiscreteState& discrete) noexcept { discrete_ = &discrete; }
+  /// The discrete state set by set_discrete; NumericalError when none is.
+  const DiscreteState& discrete() const {
+    if (!discrete_) [[unlikely]]
+      throw_no_discrete();
+    return *discrete_;
+  }
 
   /// The value of a scalar variable. Throws InputError when `id` is foreign or not of size 1.
   double& scalar(VarId id) { return values_[scalar_offset(id)]; }
@@ -139,9 +152,11 @@ class Workspace {
   }
   [[noreturn]] void throw_foreign(VarId id) const;
   [[noreturn]] static void throw_not_scalar(VarId id, std::size_t size);
+  [[noreturn]] static void throw_no_discrete();
 
   std::vector<Slot> slots_;
   std::vector<double> values_;
+  const DiscreteState* discrete_ = nullptr;
 };
 
-}  // namespace simspace::sim
+}  // namespace simspace::flow

@@ -1,4 +1,4 @@
-#include "simspace/sim/sequencer.hpp"
+#include "simspace/flow/sequencer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "simspace/core/error.hpp"
-#include "simspace/sim/block.hpp"
+#include "simspace/flow/block.hpp"
 
-namespace simspace::sim {
+namespace simspace::flow {
 namespace {
 
 using Names = std::vector<std::string>;
@@ -472,4 +472,4 @@ TEST(Block, RejectsRepeatedDeclarationsAndBadNames) {
 }
 
 }  // namespace
-}  // namespace simspace::sim
+}  // namespace simspace::flow

@@ -1,11 +1,11 @@
-#include "simspace/sim/block.hpp"
+#include "simspace/flow/block.hpp"
 
 #include <algorithm>
 #include <cctype>
 
 #include "simspace/core/error.hpp"
 
-namespace simspace::sim {
+namespace simspace::flow {
 
 Block::Block(std::string name) : name_(std::move(name)) {
   const bool has_space = std::any_of(name_.begin(), name_.end(), [](char c) {
@@ -44,4 +44,4 @@ VarId Block::declare(VarId id, std::vector<VarId>& list, const char* what) {
   return id;
 }
 
-}  // namespace simspace::sim
+}  // namespace simspace::flow

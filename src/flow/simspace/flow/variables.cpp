@@ -1,4 +1,4 @@
-#include "simspace/sim/variables.hpp"
+#include "simspace/flow/variables.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -6,7 +6,7 @@
 
 #include "simspace/core/error.hpp"
 
-namespace simspace::sim {
+namespace simspace::flow {
 
 namespace {
 
@@ -95,7 +95,7 @@ Workspace::Workspace(const VariableRegistry& registry)
 }
 
 void Workspace::throw_foreign(VarId id) const {
-  sim::throw_foreign(id, slots_.size());
+  flow::throw_foreign(id, slots_.size());
 }
 
 void Workspace::throw_not_scalar(VarId id, std::size_t size) {
@@ -103,4 +103,8 @@ void Workspace::throw_not_scalar(VarId id, std::size_t size) {
                                 std::to_string(size) + " doubles, not a scalar; use view()");
 }
 
-}  // namespace simspace::sim
+void Workspace::throw_no_discrete() {
+  throw NumericalError("a block read the discrete state of a workspace that has none");
+}
+
+}  // namespace simspace::flow

@@ -8,7 +8,7 @@
 #include "simspace/math/types.hpp"
 #include "simspace/vehicle/vehicle.hpp"
 
-namespace simspace::sim {
+namespace simspace::flow {
 
 /// Attached parts, motor ignitions and cut-offs, the current phase, its start time and the
 /// attitude at its start (for attitude hold). Every change goes through a mutator, which
@@ -49,4 +49,4 @@ class DiscreteState {
   std::uint64_t version_ = 0;
 };
 
-}  // namespace simspace::sim
+}  // namespace simspace::flow

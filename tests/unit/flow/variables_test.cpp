@@ -1,4 +1,4 @@
-#include "simspace/sim/variables.hpp"
+#include "simspace/flow/variables.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include "simspace/core/error.hpp"
 
-namespace simspace::sim {
+namespace simspace::flow {
 namespace {
 
 /// A small flight-like registry: a scalar, a vector, a quaternion and a matrix.
@@ -142,4 +142,4 @@ TEST(Workspace, OutlivesItsRegistryAndCopiesIndependently) {
 }
 
 }  // namespace
-}  // namespace simspace::sim
+}  // namespace simspace::flow
