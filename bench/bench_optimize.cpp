@@ -54,6 +54,23 @@ void BM_Level2_BuildMission(benchmark::State& state) {
 }
 BENCHMARK(BM_Level2_BuildMission)->Unit(benchmark::kMillisecond);
 
+/// Applying a design vector through the parameter handles (io::MissionParameters), as a
+/// finite-difference step of one variable does: `arg` is the variable perturbed (1: the kick
+/// angle, a phase key: that phase is built again; 0: the payload, a vehicle key: the mission is
+/// built again from its tree).
+void BM_Level2_ApplyDesignVector(benchmark::State& state) {
+  const auto p = slv3_problem();
+  std::vector<double> a = initial_values(*p);
+  std::vector<double> b = a;
+  b[static_cast<std::size_t>(state.range(0))] *= 1.0 + 1e-6;
+  bool flip = false;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(p->parameters->apply(flip ? a : b));
+    flip = !flip;
+  }
+}
+BENCHMARK(BM_Level2_ApplyDesignVector)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
+
 /// Flying it once in 3-DOF with the problem's run settings (per NLP evaluation).
 void BM_Level2_FlyMission(benchmark::State& state) {
   const auto p = slv3_problem();

@@ -327,28 +327,40 @@ std::shared_ptr<sim::MissionConfig> load_mission(const std::filesystem::path& fi
 }
 
 std::shared_ptr<sim::MissionConfig> build_mission(const ConfigNode& root, SharedModels* shared) {
+  return build_mission_parts(root, shared).mission;
+}
+
+namespace {
+
+const ConfigNode& section_or_absent(const ConfigNode& root, std::string_view key,
+                                    const ConfigNode& absent) {
+  const ConfigNode* node = root.find(key);
+  return node != nullptr ? *node : absent;
+}
+
+}  // namespace
+
+MissionBuild build_mission_parts(const ConfigNode& root, SharedModels* shared) {
+  MissionBuild build;
   auto m = std::make_shared<sim::MissionConfig>();
   m->name = root.get_or("name", "");
   root.ignore("description");
   const ConfigNode absent = ConfigNode::make_null(root.where());
-  const auto section = [&](std::string_view key) -> const ConfigNode& {
-    const ConfigNode* node = root.find(key);
-    return node != nullptr ? *node : absent;
-  };
-
   m->launch = read_launch(root.at("launch", "the launch site and azimuth"));
-  m->environment = read_environment(section("environment"), m->launch.site, shared);
-  const VehicleModels models = read_vehicle(root.at("vehicle", "the vehicle {stages, ...}"));
-  m->vehicle = models.vehicle;
-  m->initial = read_initial(section("initial"), m->launch);
-  const SimulationSection simulation = read_simulation(section("simulation"));
+  m->environment =
+      read_environment(section_or_absent(root, "environment", absent), m->launch.site, shared);
+  build.models = read_vehicle(root.at("vehicle", "the vehicle {stages, ...}"));
+  m->vehicle = build.models.vehicle;
+  m->initial = read_initial(section_or_absent(root, "initial", absent), m->launch);
+  const SimulationSection simulation =
+      read_simulation(section_or_absent(root, "simulation", absent));
   m->simulation = simulation.config;
 
   const ConfigNode& phases = root.at("phases", "the list of phases");
   if (!phases.is_sequence() || phases.size() == 0) {
     fail_at(phases, "expected a list of at least one phase");
   }
-  const PhaseContext ctx{models, m->launch, simulation, root.find("phase_defaults")};
+  const PhaseContext ctx{build.models, m->launch, simulation, root.find("phase_defaults")};
   std::set<std::string> names;
   for (std::size_t p = 0; p < phases.size(); ++p) {
     const ConfigNode& node = phases.element(p);
@@ -359,7 +371,19 @@ std::shared_ptr<sim::MissionConfig> build_mission(const ConfigNode& root, Shared
   }
   check_end_variables(m, phases);
   root.require_all_used();
-  return m;
+  build.mission = std::move(m);
+  return build;
+}
+
+sim::PhaseConfig rebuild_phase(const ConfigNode& root, const MissionBuild& build,
+                               std::size_t index) {
+  const ConfigNode absent = ConfigNode::make_null(root.where());
+  const SimulationSection simulation =
+      read_simulation(section_or_absent(root, "simulation", absent));
+  const ConfigNode& phases = root.at("phases");
+  const PhaseContext ctx{build.models, build.mission->launch, simulation,
+                         root.find("phase_defaults")};
+  return read_phase(phases.element(index), ctx, index + 1 == phases.size());
 }
 
 }  // namespace simspace::io

@@ -11,6 +11,7 @@
 
 #include "simspace/io/config_node.hpp"
 #include "simspace/io/environment_loader.hpp"
+#include "simspace/io/vehicle_loader.hpp"
 #include "simspace/sim/mission.hpp"
 
 namespace simspace::io {
@@ -26,5 +27,20 @@ std::shared_ptr<sim::MissionConfig> load_mission(const std::filesystem::path& fi
 /// `shared`, if given, lends models that need not be rebuilt (see SharedModels).
 std::shared_ptr<sim::MissionConfig> build_mission(const ConfigNode& root,
                                                   SharedModels* shared = nullptr);
+
+/// A mission built from a tree, with what its phases were built from, so that one phase can
+/// be built anew after a value below it changed (MissionParameters) without the rest.
+struct MissionBuild {
+  std::shared_ptr<sim::MissionConfig> mission;
+  VehicleModels models;
+};
+
+/// build_mission, keeping the vehicle's models.
+MissionBuild build_mission_parts(const ConfigNode& root, SharedModels* shared = nullptr);
+
+/// Phase `index` of `build` built again from `root` (the tree `build` came from, with changed
+/// values below phases[index]). The phase's checks run again; the other sections are reused.
+sim::PhaseConfig rebuild_phase(const ConfigNode& root, const MissionBuild& build,
+                               std::size_t index);
 
 }  // namespace simspace::io

@@ -413,10 +413,13 @@ std::shared_ptr<MissionProblem> load_mission_problem(const ConfigNode& root,
   }
   read_solver(root.find("solver"), p->options);
 
-  const MissionProblem* self = p.get();
-  p->nlp.simulate = [self](const std::vector<double>& values) {
-    const std::shared_ptr<sim::MissionConfig> m = build_with_values(*self, values);
-    const sim::FlightModel model(m);
+  std::vector<std::string> keys;
+  for (const MissionKeyVariable& k : p->keys) keys.push_back(k.key);
+  p->parameters = std::make_shared<MissionParameters>(p->mission_tree, std::move(keys),
+                                                      problem_file.string(), p->shared);
+  MissionParameters* parameters = p->parameters.get();
+  p->nlp.simulate = [parameters](const std::vector<double>& values) {
+    const sim::FlightModel model(parameters->apply(values));
     return sim::run_mission(model);
   };
   opt::validate(p->nlp);

@@ -3,7 +3,8 @@
 /// docs/optimization.md "Problem files: mission NLP"): a mission, design variables that are
 /// keys of that mission, an objective and terminal and path constraints read from the
 /// trajectory columns (docs/outputs.md). Every evaluation writes the design values into a copy
-/// of the mission's tree and flies it, so any numeric mission key can be optimised: steering
+/// of the mission's tree through parameter handles (io::MissionParameters: a phase's keys rebuild
+/// that phase alone) and flies it, so any numeric mission key can be optimised: steering
 /// parameters, phase durations (a free final time), the launch azimuth, the payload mass,
 /// propellant loads of strap-ons and core stages.
 
@@ -17,6 +18,7 @@
 
 #include "simspace/io/config_node.hpp"
 #include "simspace/io/environment_loader.hpp"
+#include "simspace/io/mission_parameters.hpp"
 #include "simspace/io/quantity.hpp"
 #include "simspace/opt/mission_nlp.hpp"
 #include "simspace/sim/mission.hpp"
@@ -41,6 +43,9 @@ struct MissionProblem {
   int runs_dof = 0;  ///< the dof of the optimisation's runs (3 or 6; 0: as the mission says)
   /// Models every evaluation's build shares (filled by the first build, then only read).
   std::shared_ptr<SharedModels> shared = std::make_shared<SharedModels>();
+  /// The design keys as parameter handles on the mission tree: what every evaluation applies
+  /// its values through (mission_parameters.hpp).
+  std::shared_ptr<MissionParameters> parameters;
 };
 
 /// True if a problem tree has a trajectory (mission) part: a `mission:` key.

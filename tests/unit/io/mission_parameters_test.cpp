@@ -1,0 +1,102 @@
+/// Parameter handles (io/mission_parameters.hpp): a value applied through a handle gives the
+/// mission a build from the edited tree gives, a phase's key rebuilds only that phase, and a
+/// rejected value leaves the handles usable.
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "simspace/core/error.hpp"
+#include "simspace/io/config_loader.hpp"
+#include "simspace/io/mission_loader.hpp"
+#include "simspace/io/mission_parameters.hpp"
+#include "simspace/sim/flight_model.hpp"
+#include "simspace/sim/run.hpp"
+#include "simspace_testing.hpp"
+
+namespace simspace::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double k_deg = std::numbers::pi / 180.0;
+
+fs::path slv3() { return testing::source_dir() / "examples" / "slv3" / "mission.yaml"; }
+
+/// The SLV-3 mission in 3-DOF up to the end of its pitch-over (fast, and steered by the key
+/// under test).
+ConfigNode short_slv3() {
+  const std::vector<std::string> set{"simulation.dof=3", "simulation.max_time=40 s"};
+  return load_config(slv3(), set);
+}
+
+/// The final state of a flight of `mission`.
+sim::RunResult fly(std::shared_ptr<const sim::MissionConfig> mission) {
+  const sim::FlightModel model(std::move(mission));
+  return sim::run_mission(model);
+}
+
+/// The same tree with `key` set to `value_si`, built from scratch.
+std::shared_ptr<sim::MissionConfig> built_with(ConfigNode tree, const std::string& key,
+                                               double value_si) {
+  node_at_path(tree, key, SourceLocation{"test", 0, key})
+      .merge(ConfigNode::make_scalar(fmt::format("{:.17g}", value_si), SourceLocation{}));
+  return build_mission(tree);
+}
+
+void expect_same_flight(const sim::RunResult& a, const sim::RunResult& b) {
+  ASSERT_EQ(a.trajectory.rows.size(), b.trajectory.rows.size());
+  // Bit for bit: the two missions are built from the same tree values.
+  EXPECT_EQ(a.trajectory.rows.back(), b.trajectory.rows.back());
+}
+
+TEST(MissionParameters, APhaseKeyGivesTheFlightOfAMissionBuiltFromTheEditedTree) {
+  const std::string key = "phases[1].guidance.pitch_kick.angle";
+  MissionParameters params(short_slv3(), {key}, "problem.yaml");
+  const auto before = params.mission();
+  const auto mission = params.apply(std::vector<double>{12.0 * k_deg});
+  // Only the phase that holds the key was built again; the vehicle is the same object.
+  EXPECT_EQ(mission->vehicle, before->vehicle);
+  EXPECT_NE(mission->phases[1].steering, before->phases[1].steering);
+  EXPECT_EQ(mission->phases[2].steering, before->phases[2].steering);
+  expect_same_flight(fly(mission), fly(built_with(short_slv3(), key, 12.0 * k_deg)));
+  // The kick angle changed the flight (the test would pass trivially otherwise).
+  EXPECT_NE(fly(mission).trajectory.rows.back(), fly(before).trajectory.rows.back());
+}
+
+TEST(MissionParameters, AKeyOutsideThePhasesRebuildsTheMission) {
+  const std::string key = "launch.azimuth";
+  MissionParameters params(short_slv3(), {key}, "problem.yaml");
+  const auto before = params.mission();
+  const auto mission = params.apply(std::vector<double>{100.0 * k_deg});
+  EXPECT_NE(mission->vehicle, before->vehicle);
+  EXPECT_DOUBLE_EQ(mission->launch.azimuth_rad, 100.0 * k_deg);
+  expect_same_flight(fly(mission), fly(built_with(short_slv3(), key, 100.0 * k_deg)));
+}
+
+TEST(MissionParameters, AnUnchangedValueCostsNoBuild) {
+  MissionParameters params(short_slv3(), {"phases[1].guidance.pitch_kick.angle"}, "p.yaml");
+  const auto first = params.apply(std::vector<double>{14.0 * k_deg});
+  EXPECT_EQ(params.apply(std::vector<double>{14.0 * k_deg}), first);
+}
+
+TEST(MissionParameters, ARejectedValueThrowsAndTheHandlesStayUsable) {
+  const std::string key = "phases[1].guidance.pitch_kick.rate";
+  MissionParameters params(short_slv3(), {key}, "problem.yaml");
+  EXPECT_THROW(params.apply(std::vector<double>{std::nan("")}), InputError);
+  const auto mission = params.apply(std::vector<double>{2.0 * k_deg});
+  expect_same_flight(fly(mission), fly(built_with(short_slv3(), key, 2.0 * k_deg)));
+}
+
+TEST(MissionParameters, BadKeysAndCountsAreInputErrors) {
+  EXPECT_THROW(MissionParameters(short_slv3(), {"phases[1].guidance"}, "p.yaml"), InputError);
+  MissionParameters params(short_slv3(), {"launch.azimuth"}, "p.yaml");
+  EXPECT_THROW(params.apply(std::vector<double>{1.0, 2.0}), InputError);
+}
+
+}  // namespace
+}  // namespace simspace::io
