@@ -1,0 +1,151 @@
+#include "simspace/sim/phase_events.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <utility>
+
+#include "simspace/core/error.hpp"
+
+namespace simspace::sim {
+namespace {
+
+/// A witness function g(t, x) of ode::Event.
+using Witness = std::function<double(double, const VecX&)>;
+
+std::string burnout_name(const vehicle::Vehicle& veh, std::size_t i) {
+  return "burnout(" + veh.motor(i).name() + ")";
+}
+
+/// Adds the burnout of motor i: a scheduled end of burn for a solid motor, a propellant
+/// depletion witness for a liquid one.
+void add_burnout(const FlightModel& model, const DiscreteState& ds, std::size_t i, EventTag tag,
+                 PhaseEvents& out) {
+  const vehicle::Vehicle& veh = *model.mission().vehicle;
+  tag.kind = EventKind::burnout;
+  tag.motor = static_cast<int>(i);
+  if (const auto* solid = veh.motor(i).solid()) {
+    out.scheduled.push_back({solid->burnout_time_s(ds.ignition_time_s(i)), std::move(tag)});
+    return;
+  }
+  const int k = model.layout().propellant + static_cast<int>(veh.motor_tank(i));
+  out.events.push_back(
+      ode::Event{tag.name, [k](double, const VecX& x) { return x[k]; }, ode::Direction::falling});
+  out.tags.push_back(std::move(tag));
+}
+
+/// The witness g(t, x) = value of the scalar flight variable `id` at (t, x).
+Witness variable_at(FlightSystem& system, VarId id) {
+  FlightSystem* sys = &system;
+  return [sys, id](double t, const VecX& x) {
+    sys->evaluate(t, x);
+    return sys->workspace().scalar(id);
+  };
+}
+
+/// The witness g(t, x) = f(earth-relative velocity in NED at (t, x)).
+template <typename F>
+Witness v_ned_at(FlightSystem& system, F f) {
+  FlightSystem* sys = &system;
+  const VarId id = system.model().vars().v_ned;
+  return [sys, id, f](double t, const VecX& x) {
+    sys->evaluate(t, x);
+    return f(Vec3(Eigen::Map<const Vec3>(sys->workspace().view(id).data())));
+  };
+}
+
+/// The flight variable an end condition on a scalar watches.
+VarId watched_variable(const FlightModel& model, const PhaseConfig& phase, const EndCondition& c) {
+  using K = EndCondition::Kind;
+  const FlightVariables& v = model.vars();
+  const VarId id = c.kind == K::altitude           ? v.altitude
+                   : c.kind == K::mach             ? v.mach
+                   : c.kind == K::dynamic_pressure ? v.qbar
+                                                   : model.registry().find(c.variable);
+  if (model.registry().size(id) != 1) {
+    throw InputError(phase_key(phase, "end.variable"),
+                     "'" + c.variable + "' is not a scalar flight variable");
+  }
+  return id;
+}
+
+/// The witness of a state-crossing end condition (every kind but the times and burnout).
+Witness crossing_witness(FlightSystem& system, const PhaseConfig& phase,
+                                    const EndCondition& c) {
+  using K = EndCondition::Kind;
+  const StateLayout l = system.model().layout();
+  const double value = c.value;
+  switch (c.kind) {
+    case K::inertial_speed:
+      return [l, value](double, const VecX& x) { return x.segment<3>(l.v).norm() - value; };
+    case K::relative_speed:
+      return v_ned_at(system, [value](const Vec3& ned) { return ned.norm() - value; });
+    case K::flight_path_angle:
+      return v_ned_at(system, [value](const Vec3& ned) {
+        const double n = ned.norm();
+        return (n > 0 ? std::asin(std::clamp(-ned.z() / n, -1.0, 1.0)) : 0.0) - value;
+      });
+    case K::apogee:  // the radial speed r.v / |r| falls through zero
+      return [l](double, const VecX& x) {
+        return x.segment<3>(l.r).dot(x.segment<3>(l.v)) / x.segment<3>(l.r).norm();
+      };
+    default: {
+      auto g = variable_at(system, watched_variable(system.model(), phase, c));
+      return [g, value](double t, const VecX& x) { return g(t, x) - value; };
+    }
+  }
+}
+
+}  // namespace
+
+std::string phase_key(const PhaseConfig& phase, const char* what) {
+  return "phases." + phase.name + "." + what;
+}
+
+bool is_burning(const vehicle::Vehicle& veh, const DiscreteState& ds, std::size_t i) {
+  return !std::isnan(ds.ignition_time_s(i)) && !ds.cut_off(i) &&
+         ds.attached().stage(veh.motor_stage(i));
+}
+
+PhaseEvents make_phase_events(FlightSystem& system, const PhaseConfig& phase,
+                              const DiscreteState& ds) {
+  using K = EndCondition::Kind;
+  const FlightModel& model = system.model();
+  const vehicle::Vehicle& veh = *model.mission().vehicle;
+  PhaseEvents out;
+  std::vector<char> burnout_is_phase_end(veh.motor_count(), 0);
+  for (const EndCondition& c : phase.end) {
+    const EventTag tag{EventKind::end_condition, true, c.label.empty() ? "end" : c.label, -1};
+    if (c.kind == K::mission_time || c.kind == K::phase_time) {
+      const double origin_s = c.kind == K::phase_time ? ds.phase_start_s() : 0.0;
+      out.scheduled.push_back({origin_s + c.value, tag});
+    } else if (c.kind == K::burnout) {
+      const std::size_t i = veh.motor_index(c.motor);
+      if (!is_burning(veh, ds, i)) {
+        throw InputError(phase_key(phase, "end.burnout"),
+                         "motor '" + c.motor + "' is not burning in this phase");
+      }
+      burnout_is_phase_end[i] = 1;
+      add_burnout(model, ds, i, tag, out);
+    } else {
+      const ode::Direction dir = c.kind == K::apogee ? ode::Direction::falling : c.direction;
+      out.events.push_back({tag.name, crossing_witness(system, phase, c), dir});
+      out.tags.push_back(tag);
+    }
+  }
+  // Every other burning motor's burnout is located too: it is a discontinuity of the
+  // right-hand side, and the integration restarts there.
+  for (std::size_t i = 0; i < veh.motor_count(); ++i) {
+    if (is_burning(veh, ds, i) && !burnout_is_phase_end[i]) {
+      add_burnout(model, ds, i, {EventKind::burnout, false, burnout_name(veh, i), -1}, out);
+    }
+  }
+  if (model.mission().simulation.stop_at_ground_impact) {
+    out.events.push_back(
+        {"ground_impact", variable_at(system, model.vars().altitude), ode::Direction::falling});
+    out.tags.push_back({EventKind::ground_impact, false, "ground_impact", -1});
+  }
+  return out;
+}
+
+}  // namespace simspace::sim

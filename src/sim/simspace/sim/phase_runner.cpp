@@ -1,0 +1,190 @@
+#include "simspace/sim/phase_runner.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <utility>
+
+#include "simspace/core/error.hpp"
+#include "simspace/env/atmosphere.hpp"
+#include "simspace/ode/integrate.hpp"
+
+namespace simspace::sim {
+
+void apply_transitions(const vehicle::Vehicle& veh, const PhaseConfig& phase, double t,
+                       DiscreteState& ds) {
+  for (const std::string& name : phase.jettison) {
+    const vehicle::Vehicle::Part part = veh.part(name);
+    if (part.kind == vehicle::Vehicle::Part::Kind::stage) {
+      ds.jettison_stage(part.index);
+    } else {
+      ds.jettison_item(part.index);
+    }
+  }
+  for (const std::string& name : phase.cut_off) ds.shut_down(veh.motor_index(name));
+  for (const std::string& name : phase.ignite) {
+    const std::size_t i = veh.motor_index(name);
+    if (!ds.attached().stage(veh.motor_stage(i))) {
+      throw InputError(phase_key(phase, "ignite"),
+                       "motor '" + name + "' belongs to a stage already jettisoned");
+    }
+    ds.ignite(i, t);
+  }
+}
+
+PhaseRunner::PhaseRunner(FlightSystem& system, DiscreteState& ds, Trajectory& trajectory,
+                         const RunOptions& options)
+    : system_(system),
+      model_(system.model()),
+      ds_(ds),
+      trajectory_(trajectory),
+      options_(options) {}
+
+void PhaseRunner::record(double t, const VecX& x) {
+  trajectory_.rows.push_back(sample_trajectory(system_, ds_, t, x));
+  trajectory_.phase_of_row.push_back(ds_.phase());
+  if (options_.progress) options_.progress(t, ds_.phase(), trajectory_.rows.back());
+}
+
+void PhaseRunner::record_event(PhaseOutcome& out, const PhaseConfig& phase, const EventTag& tag,
+                               double t, const VecX& x) {
+  record(t, x);
+  out.events.push_back(
+      {phase.name, tag.name, tag.kind, tag.ends_phase, tag.motor, t, trajectory_.rows.back()});
+}
+
+void PhaseRunner::stop(PhaseOutcome& out, StopReason reason, std::string message, double t,
+                       const VecX& x, const PhaseConfig& phase, EventKind kind,
+                       const char* name) {
+  out.stop = reason;
+  out.message = std::move(message);
+  record_event(out, phase, EventTag{kind, false, name, -1}, t, x);
+}
+
+void PhaseRunner::shut_down_empty_tanks(const VecX& x) {
+  const vehicle::Vehicle& veh = *model_.mission().vehicle;
+  const int propellant = model_.layout().propellant;
+  for (std::size_t i = 0; i < veh.motor_count(); ++i) {
+    if (is_burning(veh, ds_, i) && !veh.motor(i).is_solid() &&
+        x[propellant + static_cast<int>(veh.motor_tank(i))] <= 0.0) {
+      ds_.shut_down(i);
+    }
+  }
+}
+
+PhaseOutcome PhaseRunner::fly(std::size_t p, double& t, VecX& x) {
+  const MissionConfig& m = model_.mission();
+  const PhaseConfig& phase = m.phases.at(p);
+  phase_index_ = p;
+  last_phase_ = p + 1 == m.phases.size();
+  ds_.begin_phase(p, t, model_.motion().phase_start_attitude(model_, p, x, system_.workspace()));
+  apply_transitions(*m.vehicle, phase, t, ds_);
+  const PhaseComputation computation(model_, phase, ds_);
+  system_.set_phase(&computation, t);
+  if (phase.end.empty() && !last_phase_) {
+    throw InputError(phase_key(phase, "end"), "a phase other than the last needs an end condition");
+  }
+  auto stepper = ode::make_stepper(phase.integrator.method, phase.integrator.options);
+  PhaseOutcome out;
+  try {
+    record(t, x);  // the phase's first row, after its transitions
+    while (integrate_to_next_event(phase, *stepper, t, x, out)) {
+    }
+  } catch (const NumericalError& e) {
+    out.stop = StopReason::numerical;
+    out.message = fmt::format("phase '{}': {}", phase.name, e.what());
+  } catch (const env::OutOfRange& e) {
+    out.stop = StopReason::numerical;
+    out.message = fmt::format("phase '{}': {}", phase.name, e.what());
+  }
+  system_.set_phase(nullptr, t);  // the computation ends with this call
+  return out;
+}
+
+bool PhaseRunner::integrate_to_next_event(const PhaseConfig& phase, ode::Stepper& stepper,
+                                          double& t, VecX& x, PhaseOutcome& out) {
+  const SimulationConfig& sim = model_.mission().simulation;
+  shut_down_empty_tanks(x);
+  const PhaseEvents ev = make_phase_events(system_, phase, ds_);
+  double t_stop = sim.max_time_s;
+  for (const ScheduledEvent& s : ev.scheduled) {
+    if (s.t_s > t && s.t_s < t_stop) t_stop = s.t_s;
+  }
+  if (!(t_stop > t)) {
+    stop(out, StopReason::max_time,
+         fmt::format("maximum time {} s reached in phase '{}'", sim.max_time_s, phase.name), t, x,
+         phase, EventKind::max_time, "max_time");
+    return false;
+  }
+  ode::IntegrateOptions opts;
+  opts.t_end = t_stop;
+  opts.event_time_tol_s = sim.event_time_tol_s;
+  opts.output_interval_s = sim.output_interval_s;
+  opts.output_origin_s = 0.0;
+  // Rows on the output grid; integrate() also reports its final instant, which is dropped
+  // after the call and recorded with its event instead.
+  opts.observer = [this](double tt, const VecX& xx) { record(tt, xx); };
+  const double t_call = t;
+  stepper.initialize(system_, t, x);
+  const long evals_before = stepper.evaluations();
+  const ode::IntegrateResult r = ode::integrate(system_, stepper, ev.events, opts);
+  trajectory_.rows.pop_back();
+  trajectory_.phase_of_row.pop_back();
+  out.rhs_evaluations += stepper.evaluations() - evals_before;
+  out.steps += r.steps;
+  t = r.t;
+  x = r.x;
+  if (r.reason == ode::IntegrateResult::Reason::max_steps) {
+    stop(out, StopReason::numerical,
+         fmt::format("step limit reached at t = {} s in phase '{}'", t, phase.name), t, x, phase,
+         EventKind::step_limit, "step_limit");
+    return false;
+  }
+  std::vector<EventTag> happened;
+  if (r.reason == ode::IntegrateResult::Reason::event) {
+    happened.push_back(ev.tags[static_cast<std::size_t>(r.event_index)]);
+  }
+  // Every scheduled instant this call reached happened too, also when a located event ended
+  // the call on (or within the event tolerance of) that instant.
+  const double reach = t + sim.event_time_tol_s;
+  for (const ScheduledEvent& s : ev.scheduled) {
+    if (s.t_s > t_call && s.t_s <= reach) happened.push_back(s.tag);
+  }
+  if (happened.empty()) {
+    stop(out, StopReason::max_time,
+         fmt::format("maximum time {} s reached in phase '{}'", t, phase.name), t, x, phase,
+         EventKind::max_time, "max_time");
+    return false;
+  }
+  return handle_events(phase, std::move(happened), t, x, out);
+}
+
+bool PhaseRunner::handle_events(const PhaseConfig& phase, std::vector<EventTag> happened,
+                                double t, const VecX& x, PhaseOutcome& out) {
+  // Burnouts first (several may coincide), then a phase end or the stop.
+  std::stable_partition(happened.begin(), happened.end(), [](const EventTag& tag) {
+    return tag.kind == EventKind::burnout && !tag.ends_phase;
+  });
+  for (const EventTag& tag : happened) {
+    if (tag.motor >= 0) ds_.shut_down(static_cast<std::size_t>(tag.motor));
+  }
+  for (const EventTag& tag : happened) {
+    record_event(out, phase, tag, t, x);
+    if (tag.kind == EventKind::ground_impact) {
+      out.stop = StopReason::ground_impact;
+      out.message = fmt::format("ground impact at t = {:.6f} s in phase '{}'", t, phase.name);
+      return false;
+    }
+    if (tag.ends_phase) {
+      if (last_phase_) {
+        out.stop = StopReason::completed;
+        out.message = fmt::format("last phase '{}' ended on {} at t = {:.6f} s", phase.name,
+                                  tag.name, t);
+      }
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace simspace::sim

@@ -1,0 +1,70 @@
+#pragma once
+/// Flying one phase (paper §2.6): its transitions (jettison, cut off, ignite), its integrator,
+/// its events; the trajectory rows it gives and the typed records of the events that happened
+/// in it (summary.json's `events` and `burnouts` are written from these, by kind).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "simspace/ode/stepper.hpp"
+#include "simspace/sim/flight_model.hpp"
+#include "simspace/sim/phase_events.hpp"
+#include "simspace/sim/run.hpp"
+
+namespace simspace::sim {
+
+/// What flying one phase gave.
+struct PhaseOutcome {
+  std::vector<EventRecord> events;  ///< in the order they happened
+  /// Set when the run stops in this phase (completed on the last phase's end, ground impact,
+  /// maximum time, numerical failure); empty when the next phase follows.
+  std::optional<StopReason> stop;
+  std::string message;  ///< why it stopped
+  long rhs_evaluations = 0;
+  long steps = 0;
+};
+
+/// Flies the phases of one run, one at a time, on one FlightSystem and discrete state.
+class PhaseRunner {
+ public:
+  /// `system`, `ds` and `trajectory` (which receives the rows) must outlive the runner.
+  PhaseRunner(FlightSystem& system, DiscreteState& ds, Trajectory& trajectory,
+              const RunOptions& options);
+
+  /// Flies phase `p` from (t, x), which it advances to the phase's end. InputError for a
+  /// configuration error found at phase start; numerical failures are a StopReason::numerical
+  /// outcome with the time in the message.
+  PhaseOutcome fly(std::size_t p, double& t, VecX& x);
+
+ private:
+  /// One integrate call, from (t, x) to the next event or scheduled instant. Returns false
+  /// when the phase is over (it ended or the run stopped).
+  bool integrate_to_next_event(const PhaseConfig& phase, ode::Stepper& stepper, double& t,
+                               VecX& x, PhaseOutcome& out);
+  /// Applies the events that happened at t (burnouts first) and records them.
+  bool handle_events(const PhaseConfig& phase, std::vector<EventTag> happened, double t,
+                     const VecX& x, PhaseOutcome& out);
+  void stop(PhaseOutcome& out, StopReason reason, std::string message, double t, const VecX& x,
+            const PhaseConfig& phase, EventKind kind, const char* name);
+  void record(double t, const VecX& x);
+  void record_event(PhaseOutcome& out, const PhaseConfig& phase, const EventTag& tag, double t,
+                    const VecX& x);
+  /// Liquid motors ignited on an empty tank burn out at once.
+  void shut_down_empty_tanks(const VecX& x);
+
+  FlightSystem& system_;
+  const FlightModel& model_;
+  DiscreteState& ds_;
+  Trajectory& trajectory_;
+  const RunOptions& options_;
+  std::size_t phase_index_ = 0;
+  bool last_phase_ = false;
+};
+
+/// Applies a phase's transitions (paper §2.6: jettison, cut off, ignite) at time t.
+/// InputError (phases.<name>.ignite) for a motor of a stage already jettisoned.
+void apply_transitions(const vehicle::Vehicle& vehicle, const PhaseConfig& phase, double t_s,
+                       DiscreteState& ds);
+
+}  // namespace simspace::sim
