@@ -45,6 +45,7 @@ simspace_link(io yaml-cpp nlohmann_json::nlohmann_json)
 simspace_write_layers("${PROJECT_BINARY_DIR}/simspace_layers.cmake")
 
 add_subdirectory(apps/simspace)
+add_subdirectory(tools)
 
 if(SIMSPACE_BUILD_TESTS)
   enable_testing()

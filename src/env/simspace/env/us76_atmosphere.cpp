@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "simspace/core/constants.hpp"
 #include "simspace/core/error.hpp"
@@ -254,6 +256,7 @@ Us76Atmosphere::Us76Atmosphere(Options options)
                      fmt::format("expected a value in (0, 4], got {}", options.grid_scale));
   }
   grid_scale_ = options.grid_scale;
+  integrate_upper_grid_ = options.integrate_upper_grid;
   build_layers();
 }
 
@@ -281,24 +284,9 @@ void Us76Atmosphere::build_layers() {
   }
 }
 
-void Us76Atmosphere::build_upper_grid() const {
-  const double grid_scale = grid_scale_;
-  // Integrate segment by segment, keeping the raw state (ln n of five species, u, v) and its
-  // derivative at every node; hydrogen needs the whole profile before its constant is known.
-  struct RawSegment {
-    std::vector<State> states;
-    std::vector<State> slopes;
-  };
-  std::vector<RawSegment> raw;
-  raw.reserve(k_segment_edges_m.size() - 1);
-  segments_.reserve(k_segment_edges_m.size() - 1);
-
-  State s{};
-  for (std::size_t i = 0; i <= k_he; ++i) {
-    s[i] = std::log(k_n_at_z7[i]);
-  }
-  double u_ref = k_nan;
-  double v_ref = k_nan;
+std::vector<Us76Atmosphere::Segment> Us76Atmosphere::segment_layout(double grid_scale) {
+  std::vector<Segment> segments;
+  segments.reserve(k_segment_edges_m.size() - 1);
   for (std::size_t e = 0; e + 1 < k_segment_edges_m.size(); ++e) {
     Segment seg{};
     seg.z0_m = k_segment_edges_m[e];
@@ -309,53 +297,112 @@ void Us76Atmosphere::build_upper_grid() const {
         1, static_cast<std::size_t>(std::ceil((seg.z1_m - seg.z0_m) / spacing - 1e-9)));
     seg.h_m = (seg.z1_m - seg.z0_m) / static_cast<double>(seg.intervals);
     seg.has_hydrogen = seg.z0_m >= k_h_base_m;
+    segments.push_back(std::move(seg));
+  }
+  return segments;
+}
+
+std::vector<Us76Atmosphere::NodeState> Us76Atmosphere::integrate_node_states(double grid_scale) {
+  // The raw state (ln n of five species, u, v) at every node of every segment, in order;
+  // a segment's first node repeats the previous segment's last.
+  std::vector<NodeState> nodes;
+  State s{};
+  for (std::size_t i = 0; i <= k_he; ++i) s[i] = std::log(k_n_at_z7[i]);
+  for (const Segment& seg : segment_layout(grid_scale)) {
     if (seg.z0_m == k_h_base_m) {  // the hydrogen equations start here: u = 1, v = 0
       s[k_u] = 1.0;
       s[k_v] = 0.0;
     }
     const double z_branch = 0.5 * (seg.z0_m + seg.z1_m);
     const double h_rk = seg.h_m / k_rk_steps_per_interval;
-    RawSegment r;
-    r.states.reserve(seg.intervals + 1);
-    r.slopes.reserve(seg.intervals + 1);
     for (std::size_t k = 0; k <= seg.intervals; ++k) {
       const double z = seg.z0_m + static_cast<double>(k) * seg.h_m;
-      r.states.push_back(s);
-      r.slopes.push_back(derivatives(z, s, z_branch));
+      nodes.push_back(s);
       for (int j = 0; k < seg.intervals && j < k_rk_steps_per_interval; ++j) {
         s = rk4_step(z + j * h_rk, s, h_rk, z_branch);
       }
     }
-    if (seg.z1_m == k_h_ref_m) {
-      u_ref = r.states.back()[k_u];
-      v_ref = r.states.back()[k_v];
-    }
-    raw.push_back(std::move(r));
-    segments_.push_back(std::move(seg));
   }
+  return nodes;
+}
 
-  // n_H = c u + v with n_H(500 km) = 8e10 /m^3 (the equation is linear in n_H).
-  const double c = (k_h_ref_n_m3 - v_ref) / u_ref;
-  for (std::size_t e = 0; e < segments_.size(); ++e) {
-    Segment& seg = segments_[e];
-    const RawSegment& r = raw[e];
-    seg.ln_n.resize(r.states.size());
-    seg.dln_n_dz.resize(r.states.size());
-    for (std::size_t k = 0; k < r.states.size(); ++k) {
-      for (std::size_t i = 0; i <= k_he; ++i) {
-        seg.ln_n[k][i] = r.states[k][i];
-        seg.dln_n_dz[k][i] = r.slopes[k][i];
-      }
-      if (seg.has_hydrogen) {
-        const double n_h = c * r.states[k][k_u] + r.states[k][k_v];
-        seg.ln_n[k][k_h] = std::log(n_h);
-        seg.dln_n_dz[k][k_h] = (c * r.slopes[k][k_u] + r.slopes[k][k_v]) / n_h;
-      } else {
-        seg.ln_n[k][k_h] = -std::numeric_limits<double>::infinity();
-        seg.dln_n_dz[k][k_h] = 0.0;
-      }
+std::span<const Us76Atmosphere::NodeState> Us76Atmosphere::precomputed_node_states() {
+  static constexpr NodeState k_nodes[] = {
+#include "simspace/env/us76_node_states.inc"
+  };
+  return k_nodes;
+}
+
+void Us76Atmosphere::build_upper_grid() const {
+  std::vector<NodeState> integrated;
+  std::span<const NodeState> nodes;
+  if (grid_scale_ == 1.0 && !integrate_upper_grid_) {
+    nodes = precomputed_node_states();
+  } else {
+    integrated = integrate_node_states(grid_scale_);
+    nodes = integrated;
+  }
+  segments_ = segment_layout(grid_scale_);
+  // n_H = c u + v with n_H(500 km) = 8e10 /m^3 (the equation is linear in n_H); u and v at
+  // 500 km are the last node of the segment that ends there.
+  std::size_t first = 0;
+  double u_ref = k_nan;
+  double v_ref = k_nan;
+  for (const Segment& seg : segments_) {
+    first += seg.intervals + 1;
+    if (seg.z1_m == k_h_ref_m) {
+      u_ref = nodes[first - 1][k_u];
+      v_ref = nodes[first - 1][k_v];
     }
   }
+  if (first != nodes.size()) {
+    throw std::logic_error("us76: the node table does not match the grid layout");
+  }
+  const double c = (k_h_ref_n_m3 - v_ref) / u_ref;
+  first = 0;
+  for (Segment& seg : segments_) {
+    fill_segment(seg, nodes.subspan(first, seg.intervals + 1), c);
+    first += seg.intervals + 1;
+  }
+}
+
+void Us76Atmosphere::fill_segment(Segment& seg, std::span<const NodeState> nodes, double c) {
+  const double z_branch = 0.5 * (seg.z0_m + seg.z1_m);
+  seg.ln_n.resize(nodes.size());
+  seg.dln_n_dz.resize(nodes.size());
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    const double z = seg.z0_m + static_cast<double>(k) * seg.h_m;
+    const State slope = derivatives(z, nodes[k], z_branch);
+    for (std::size_t i = 0; i <= k_he; ++i) {
+      seg.ln_n[k][i] = nodes[k][i];
+      seg.dln_n_dz[k][i] = slope[i];
+    }
+    if (seg.has_hydrogen) {
+      const double n_h = c * nodes[k][k_u] + nodes[k][k_v];
+      seg.ln_n[k][k_h] = std::log(n_h);
+      seg.dln_n_dz[k][k_h] = (c * slope[k_u] + slope[k_v]) / n_h;
+    } else {
+      seg.ln_n[k][k_h] = -std::numeric_limits<double>::infinity();
+      seg.dln_n_dz[k][k_h] = 0.0;
+    }
+  }
+}
+
+std::string Us76Atmosphere::node_states_source(std::span<const NodeState> nodes) {
+  std::string out =
+      "// The US76 upper-atmosphere node states (ln n of N2, O, O2, Ar, He; the hydrogen\n"
+      "// variables u, v) at every node of the default grid, as integrated by\n"
+      "// Us76Atmosphere::integrate_node_states(1.0). Generated by `us76_node_table`\n"
+      "// (tools/us76_node_table.cpp); checked against the integration by\n"
+      "// tests/unit/env/us76_node_table_test.cpp. Do not edit.\n";
+  for (const NodeState& n : nodes) {
+    out += "{";
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      out += fmt::format("{}{:a}", i ? ", " : "", n[i]);
+    }
+    out += "},\n";
+  }
+  return out;
 }
 
 Us76NumberDensities Us76Atmosphere::interpolate_ln_n(double alt_m) const {

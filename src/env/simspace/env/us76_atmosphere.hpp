@@ -6,6 +6,8 @@
 #include <atomic>
 #include <cstddef>
 #include <mutex>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "simspace/env/atmosphere.hpp"
@@ -53,7 +55,23 @@ class Us76Atmosphere final : public Atmosphere {
     /// below 150 km, 2 km above, 8 Runge-Kutta steps per node interval). Values < 1 refine the
     /// grid (convergence tests); must be in (0, 4].
     double grid_scale = 1.0;
+    /// Integrate the default grid's number densities instead of reading the precomputed node
+    /// states (precomputed_node_states; the two agree: tests/unit/env/us76_node_table_test.cpp).
+    bool integrate_upper_grid = false;
   };
+
+  /// The state of the number-density equations at one grid node: ln n of N2, O, O2, Ar and
+  /// He [ln(1/m^3)], and the hydrogen variables u and v (n_H = c u + v).
+  using NodeState = std::array<double, 7>;
+  /// The node states of the grid with `grid_scale`, integrated (fourth-order Runge-Kutta, 8
+  /// steps per node interval) from 86 km; each segment's nodes in turn, its first node repeating
+  /// the previous segment's last.
+  static std::vector<NodeState> integrate_node_states(double grid_scale);
+  /// integrate_node_states(1.0), as computed once and stored in the source
+  /// (us76_node_states.inc): a flight above 86 km reads the grid instead of integrating it.
+  static std::span<const NodeState> precomputed_node_states();
+  /// The text of us76_node_states.inc for `nodes` (hexadecimal floating point: exact).
+  static std::string node_states_source(std::span<const NodeState> nodes);
 
   static constexpr double k_min_altitude_m = -5000.0;   ///< bottom of the standard's tables [m]
   static constexpr double k_max_altitude_m = 1.0e6;     ///< top of the standard [m]
@@ -109,11 +127,16 @@ class Us76Atmosphere final : public Atmosphere {
   AtmosphereSample upper(double alt_geometric_m) const;
   Us76NumberDensities interpolate_ln_n(double alt_m) const;
   void build_layers();
-  /// Integrates the number densities from 86 to 1000 km into segments_ (with grid_scale_).
+  /// Fills segments_ from the node states (precomputed, or integrated with grid_scale_).
   void build_upper_grid() const;
+  /// The segments of the grid with `grid_scale`, without their node values.
+  static std::vector<Segment> segment_layout(double grid_scale);
+  /// Writes ln n and d ln n / dZ at the nodes of `seg` from their states (hydrogen constant c).
+  static void fill_segment(Segment& seg, std::span<const NodeState> nodes, double c);
 
   std::array<Layer, 7> layers_{};
   double grid_scale_ = 1.0;
+  bool integrate_upper_grid_ = false;
   // The upper grid is built on the first evaluation above 86 km, once, thread-safely
   // (std::call_once): a flight that stays below never pays for it (75 % of `simspace check`
   // of a low-altitude mission). The model stays immutable to its users.
