@@ -12,7 +12,10 @@ environment:
 
 simulation:
   dof: 6
-  integrator: {method: rk4, step: 0.01 s}
+  # dopri5 at 1e-12 (dense output on the 1 s grid): the NESC comparison as rk4 at 0.01 s to four
+  # digits of every worst ratio to the tools' spread, with 3x (tumbling brick) to 200x fewer
+  # evaluations (docs/performance.md)
+  integrator: {method: dopri5, step: 0.1 s, abs_tol: 1e-12, rel_tol: 1e-12}
   output: {interval: 1 s}
   max_time: 30 s
   event_tolerance: 1e-9 s

@@ -73,7 +73,7 @@ struct TablePoint {
 };
 
 TablePoint locate(const std::vector<double>& times_s, double t_s, TableEnds ends,
-                  const std::string& key) {
+                  const char* key) {  // not a std::string: no allocation per evaluation
   const double first = times_s.front();
   const double last = times_s.back();
   TablePoint point;
