@@ -100,7 +100,14 @@ FlightSystem::FlightSystem(const FlightModel& model)
       ws_(model.registry()),
       // The derivatives are the last variables declared: one contiguous range (declare()).
       derivatives_offset_(model.registry().offset(model.vars().d_r)),
-      memo_x_(VecX::Zero(model.layout().size)) {}
+      t_phase_offset_(model.registry().offset(model.vars().t_phase)),
+      memo_x_(VecX::Zero(model.layout().size)) {
+  const VariableRegistry& reg = model.registry();
+  for (const StateSlot& s : model.slots()) {
+    copies_.push_back({reg.offset(s.state), reg.offset(s.derivative), s.offset,
+                       static_cast<int>(reg.size(s.state))});
+  }
+}
 
 void FlightSystem::set_phase(const PhaseComputation* phase, double phase_start_s) {
   phase_ = phase;
@@ -110,11 +117,9 @@ void FlightSystem::set_phase(const PhaseComputation* phase, double phase_start_s
 }
 
 void FlightSystem::load(double t, const VecX& x) {
-  ws_.scalar(model_.vars().t_phase) = t - phase_start_s_;
-  for (const StateSlot& s : model_.slots()) {
-    auto dst = ws_.view(s.state);
-    for (std::size_t i = 0; i < dst.size(); ++i) dst[i] = x[s.offset + static_cast<int>(i)];
-  }
+  double* values = ws_.values().data();
+  values[t_phase_offset_] = t - phase_start_s_;
+  for (const StateCopy& c : copies_) std::copy_n(x.data() + c.x_offset, c.size, values + c.state);
 }
 
 void FlightSystem::evaluate(double t, const VecX& x) {
@@ -161,9 +166,9 @@ void FlightSystem::check_finite(double t_s) const {
 
 void FlightSystem::derivatives(double t, const VecX& x, VecX& dxdt) {
   evaluate(t, x);
-  for (const StateSlot& s : model_.slots()) {
-    const auto src = ws_.view(s.derivative);
-    for (std::size_t i = 0; i < src.size(); ++i) dxdt[s.offset + static_cast<int>(i)] = src[i];
+  const double* values = ws_.values().data();
+  for (const StateCopy& c : copies_) {
+    std::copy_n(values + c.derivative, c.size, dxdt.data() + c.x_offset);
   }
 }
 

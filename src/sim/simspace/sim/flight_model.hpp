@@ -111,6 +111,15 @@ class FlightSystem final : public ode::System {
   const FlightModel& model_;
   Workspace ws_;
   std::size_t derivatives_offset_;  // first workspace slot of the derivatives (to the end)
+  std::size_t t_phase_offset_;
+  /// One integrated variable's workspace slots (state, derivative) and state-vector range.
+  struct StateCopy {
+    std::size_t state;
+    std::size_t derivative;
+    int x_offset;
+    int size;
+  };
+  std::vector<StateCopy> copies_;  // from FlightModel::slots(), resolved once
   const PhaseComputation* phase_ = nullptr;
   double phase_start_s_ = 0.0;
   bool memo_valid_ = false;  // ws_ holds the values at (memo_t_s_, memo_x_)
