@@ -32,17 +32,42 @@
 
 namespace simspace::dynamics {
 
+// Each equation is a template on the scalar type T (double, or an automatic-differentiation
+// scalar for exact derivatives), with a double overload for the flight's blocks.
+
 /// Inertial acceleration [m/s^2] in ECI from the non-gravitational force in body axes [N],
 /// the mass [kg] and the gravitational acceleration in ECI [m/s^2].
+template <typename T>
+Vec3T<T> translational_acceleration_eci(const Mat3T<T>& dcm_eci_from_body,
+                                        const Vec3T<T>& force_body_n, const T& mass_kg,
+                                        const Vec3T<T>& gravity_eci_m_s2) {
+  return dcm_eci_from_body * force_body_n / mass_kg + gravity_eci_m_s2;
+}
 inline Vec3 translational_acceleration_eci(const Mat3& dcm_eci_from_body, const Vec3& force_body_n,
                                            double mass_kg, const Vec3& gravity_eci_m_s2) {
-  return dcm_eci_from_body * force_body_n / mass_kg + gravity_eci_m_s2;
+  return translational_acceleration_eci<double>(dcm_eci_from_body, force_body_n, mass_kg,
+                                                gravity_eci_m_s2);
 }
 
 /// The solution x of a x = b for a symmetric 3x3 matrix a (the inertia tensor: symmetric
 /// positive definite), by the adjugate over the determinant: 40 flops and no pivoting, exact
 /// to rounding for the well-conditioned tensors of rigid bodies (condition numbers below ~1e6
 /// lose at most ~1e-10 relative).
+template <typename T>
+Vec3T<T> solve_symmetric_3x3(const Mat3T<T>& a, const Vec3T<T>& b) {
+  // The cofactors of a symmetric matrix (the adjugate is symmetric too).
+  const T c00 = a(1, 1) * a(2, 2) - a(1, 2) * a(1, 2);
+  const T c01 = a(0, 2) * a(1, 2) - a(0, 1) * a(2, 2);
+  const T c02 = a(0, 1) * a(1, 2) - a(0, 2) * a(1, 1);
+  const T c11 = a(0, 0) * a(2, 2) - a(0, 2) * a(0, 2);
+  const T c12 = a(0, 1) * a(0, 2) - a(0, 0) * a(1, 2);
+  const T c22 = a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1);
+  const T det = a(0, 0) * c00 + a(0, 1) * c01 + a(0, 2) * c02;
+  return Vec3T<T>(c00 * b.x() + c01 * b.y() + c02 * b.z(),
+                  c01 * b.x() + c11 * b.y() + c12 * b.z(),
+                  c02 * b.x() + c12 * b.y() + c22 * b.z()) /
+         det;
+}
 Vec3 solve_symmetric_3x3(const Mat3& a, const Vec3& b);
 
 /// Angular acceleration [rad/s^2] in body axes: I^-1 (M - w x (I w) - I' w); pass a zero
@@ -50,6 +75,13 @@ Vec3 solve_symmetric_3x3(const Mat3& a, const Vec3& b);
 /// inertia and its rate about the centre of mass in body axes [kg m^2, kg m^2/s]; omega is
 /// the body's rate relative to inertial space in body axes [rad/s]; moment about the centre
 /// of mass in body axes [N m].
+template <typename T>
+Vec3T<T> angular_acceleration_body(const Mat3T<T>& inertia_kg_m2, const Mat3T<T>& inertia_rate_kg_m2_s,
+                                   const Vec3T<T>& omega_body_rad_s, const Vec3T<T>& moment_body_nm) {
+  const Vec3T<T> rhs = moment_body_nm - omega_body_rad_s.cross(inertia_kg_m2 * omega_body_rad_s) -
+                       inertia_rate_kg_m2_s * omega_body_rad_s;
+  return solve_symmetric_3x3<T>(inertia_kg_m2, rhs);
+}
 Vec3 angular_acceleration_body(const Mat3& inertia_kg_m2, const Mat3& inertia_rate_kg_m2_s,
                                const Vec3& omega_body_rad_s, const Vec3& moment_body_nm);
 
@@ -59,11 +91,21 @@ Vec3 angular_acceleration_body(const Mat3& inertia_kg_m2, const Mat3& inertia_ra
 /// with mdot_out >= 0 the propellant mass flow [kg/s]. For an exit on the axis at distance l
 /// this is -mdot l^2 (0, q, r): the paper's -mdot C_g^2 q_i. Reference: W. T. Thomson,
 /// "Introduction to Space Dynamics", 1961, §7.8; F. J. Regan, "Re-entry Vehicle Dynamics".
+template <typename T>
+Vec3T<T> jet_damping_moment(const T& mdot_out_kg_s, const Vec3T<T>& r_exit_from_cg_body_m,
+                            const Vec3T<T>& omega_body_rad_s) {
+  return -mdot_out_kg_s * r_exit_from_cg_body_m.cross(omega_body_rad_s.cross(r_exit_from_cg_body_m));
+}
 Vec3 jet_damping_moment(double mdot_out_kg_s, const Vec3& r_exit_from_cg_body_m,
                         const Vec3& omega_body_rad_s);
 
 /// Coriolis (jet-damping) force [N] of the exhaust flowing aft inside a rotating body
 /// (paper eq. 26, F_J): F_J = -2 mdot_out w x r_e. Reference: Thomson 1961, §7.8.
+template <typename T>
+Vec3T<T> jet_damping_force(const T& mdot_out_kg_s, const Vec3T<T>& r_exit_from_cg_body_m,
+                           const Vec3T<T>& omega_body_rad_s) {
+  return -2.0 * mdot_out_kg_s * omega_body_rad_s.cross(r_exit_from_cg_body_m);
+}
 Vec3 jet_damping_force(double mdot_out_kg_s, const Vec3& r_exit_from_cg_body_m,
                        const Vec3& omega_body_rad_s);
 

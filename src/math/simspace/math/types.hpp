@@ -10,4 +10,12 @@ using Mat3 = Eigen::Matrix3d;     ///< a 3x3 matrix (direction-cosine matrix, in
 using Quat = Eigen::Quaterniond;  ///< a unit quaternion (Hamilton convention, w first)
 using VecX = Eigen::VectorXd;     ///< a state vector of run-time size
 
+/// A 3-vector of scalar type T (double, or an automatic-differentiation scalar: the equations of
+/// dynamics/ are templates on T, as Drake's systems are, so that their derivatives are exact).
+template <typename T>
+using Vec3T = Eigen::Matrix<T, 3, 1>;
+/// A 3x3 matrix of scalar type T.
+template <typename T>
+using Mat3T = Eigen::Matrix<T, 3, 3>;
+
 }  // namespace simspace
