@@ -69,20 +69,23 @@ void print_report(const sim::MissionConfig& m, const sim::RunResult& r,
   fmt::print("{} ({}-DOF): {}\n", m.name, m.simulation.dof == sim::Dof::six ? 6 : 3, r.message);
   const std::size_t k_alt = sim::column_index("altitude");
   const std::size_t k_vi = sim::column_index("v_inertial");
-  const std::size_t k_gam = sim::column_index("gamma_inertial");
   const std::size_t k_mass = sim::column_index("mass");
+  const auto deg = [](const std::vector<double>& row, const char* column) {
+    const std::size_t k = sim::column_index(column);
+    return sim::trajectory_columns()[k].written(row[k]);  // rad -> deg
+  };
   fmt::print("\n{:<20} {:<28} {:>10} {:>12} {:>11} {:>9} {:>11}\n", "phase", "event", "t [s]",
              "alt [km]", "v_i [m/s]", "gam [deg]", "mass [kg]");
   for (const auto& e : r.events) {
     fmt::print("{:<20.20} {:<28.28} {:>10.3f} {:>12.3f} {:>11.2f} {:>9.3f} {:>11.2f}\n", e.phase,
-               e.name, e.t_s, e.sample[k_alt] / 1000.0, e.sample[k_vi], e.sample[k_gam],
-               e.sample[k_mass]);
+               e.name, e.t_s, e.sample[k_alt] / 1000.0, e.sample[k_vi],
+               deg(e.sample, "gamma_inertial"), e.sample[k_mass]);
   }
   if (!r.trajectory.rows.empty()) {
     const auto& last = r.trajectory.rows.back();
     const double hp = last[sim::column_index("perigee_altitude")];
     const double ha = last[sim::column_index("apogee_altitude")];
-    const double inc = last[sim::column_index("orbit_i")];
+    const double inc = deg(last, "orbit_i");
     fmt::print("\nfinal osculating orbit{}: perigee {} km, apogee {} km, inclination {} deg\n",
                hp < 0 ? " (suborbital)" : "", fmt_or_dash(hp / 1000.0, "{:.2f}"),
                fmt_or_dash(ha / 1000.0, "{:.2f}"), fmt_or_dash(inc, "{:.3f}"));

@@ -7,6 +7,7 @@
 
 #include <cstdio>
 
+#include "simspace/core/constants.hpp"
 #include "simspace/sim/run.hpp"
 #include "simspace/sim/trajectory.hpp"
 
@@ -32,13 +33,15 @@ inline void expect_documented_orbit(const sim::RunResult& r, const DocumentedOrb
   const auto& row = r.events.back().sample;
   const double perigee_km = row.at(sim::column_index("perigee_altitude")) / 1e3;
   const double apogee_km = row.at(sim::column_index("apogee_altitude")) / 1e3;
-  const double inclination_deg = row.at(sim::column_index("orbit_i"));
+  const double inclination_rad = row.at(sim::column_index("orbit_i"));
+  constexpr double k_deg = constants::k_deg;
   std::printf("%s: %.2f x %.2f km, %.3f deg (documented %.1f x %.1f km, %.2f deg)\n", label,
-              perigee_km, apogee_km, inclination_deg, doc.perigee_km, doc.apogee_km,
+              perigee_km, apogee_km, inclination_rad / k_deg, doc.perigee_km, doc.apogee_km,
               doc.inclination_deg);
   EXPECT_NEAR(perigee_km, doc.perigee_km, k_orbit_regression_km) << label;
   EXPECT_NEAR(apogee_km, doc.apogee_km, k_orbit_regression_km) << label;
-  EXPECT_NEAR(inclination_deg, doc.inclination_deg, k_inclination_regression_deg) << label;
+  EXPECT_NEAR(inclination_rad, doc.inclination_deg * k_deg, k_inclination_regression_deg * k_deg)
+      << label;
 }
 
 }  // namespace simspace::testing

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "nesc_reference.hpp"
+#include "simspace/core/constants.hpp"
 #include "simspace/core/units.hpp"
 #include "simspace/io/mission_loader.hpp"
 #include "simspace/sim/run.hpp"
@@ -76,7 +77,7 @@ constexpr double k_air_data_margin = 0.0;
 struct NescColumn {
   const char* nesc;  ///< NESC column name
   const char* ours;  ///< sim::Trajectory column
-  double scale;      ///< NESC value per unit of ours
+  double scale;      ///< NESC value per unit of ours (ours in SI)
   double margin;     ///< floor of the allowance beyond the tools' spread, NESC units
   bool wrap;         ///< an angle compared modulo 360 deg
   bool air_data;     ///< computed from the atmosphere in every case (Mach, qbar)
@@ -84,20 +85,21 @@ struct NescColumn {
 
 constexpr double k_per_ft = 1.0 / units::k_ft_m;
 constexpr double k_per_psf = 1.0 / units::k_psf_pa;
+constexpr double k_deg_per_rad = 1.0 / constants::k_deg;
 
 constexpr std::array<NescColumn, 14> k_columns{{
     {"altitudeMsl_ft", "altitude", k_per_ft, k_altitude_margin_ft, false, false},
-    {"latitude_deg", "latitude", 1.0, k_angle_position_margin_deg, false, false},
-    {"longitude_deg", "longitude", 1.0, k_angle_position_margin_deg, true, false},
+    {"latitude_deg", "latitude", k_deg_per_rad, k_angle_position_margin_deg, false, false},
+    {"longitude_deg", "longitude", k_deg_per_rad, k_angle_position_margin_deg, true, false},
     {"feVelocity_ft_s_X", "v_north", k_per_ft, k_velocity_margin_ft_s, false, false},
     {"feVelocity_ft_s_Y", "v_east", k_per_ft, k_velocity_margin_ft_s, false, false},
     {"feVelocity_ft_s_Z", "v_down", k_per_ft, k_velocity_margin_ft_s, false, false},
-    {"eulerAngle_deg_Yaw", "yaw_ned", 1.0, k_euler_margin_deg, true, false},
-    {"eulerAngle_deg_Pitch", "pitch_ned", 1.0, k_euler_margin_deg, false, false},
-    {"eulerAngle_deg_Roll", "roll_ned", 1.0, k_euler_margin_deg, true, false},
-    {"bodyAngularRateWrtEi_deg_s_Roll", "p", 1.0, k_rate_margin_deg_s, false, false},
-    {"bodyAngularRateWrtEi_deg_s_Pitch", "q", 1.0, k_rate_margin_deg_s, false, false},
-    {"bodyAngularRateWrtEi_deg_s_Yaw", "r", 1.0, k_rate_margin_deg_s, false, false},
+    {"eulerAngle_deg_Yaw", "yaw_ned", k_deg_per_rad, k_euler_margin_deg, true, false},
+    {"eulerAngle_deg_Pitch", "pitch_ned", k_deg_per_rad, k_euler_margin_deg, false, false},
+    {"eulerAngle_deg_Roll", "roll_ned", k_deg_per_rad, k_euler_margin_deg, true, false},
+    {"bodyAngularRateWrtEi_deg_s_Roll", "p", k_deg_per_rad, k_rate_margin_deg_s, false, false},
+    {"bodyAngularRateWrtEi_deg_s_Pitch", "q", k_deg_per_rad, k_rate_margin_deg_s, false, false},
+    {"bodyAngularRateWrtEi_deg_s_Yaw", "r", k_deg_per_rad, k_rate_margin_deg_s, false, false},
     {"mach", "mach", 1.0, k_air_data_margin, false, true},
     {"dynamicPressure_lbf_ft2", "qbar", k_per_psf, k_air_data_margin, false, true},
 }};

@@ -29,6 +29,7 @@ namespace fs = std::filesystem;
 
 constexpr double k_r_eq_m = constants::wgs84::k_a_m;
 constexpr double k_target_alt_m = 600e3;
+constexpr double k_deg = constants::k_deg;
 constexpr double k_target_i_deg = 35.0;
 constexpr double k_target_raan_deg = 240.0;
 
@@ -49,8 +50,8 @@ TEST(OptimizeStrapOn, MaximumPayloadToOrbitalElementsWithTwoBurnsAndJettisonedBo
   // The problem's own tolerances (delta2_max_payload.yaml).
   EXPECT_NEAR(final_value(r.run, "orbit_a"), k_r_eq_m + k_target_alt_m, 0.5e3);
   EXPECT_LE(final_value(r.run, "orbit_e"), 5e-4 + 1e-5);
-  EXPECT_NEAR(final_value(r.run, "orbit_i"), k_target_i_deg, 0.01);
-  EXPECT_NEAR(final_value(r.run, "orbit_raan"), k_target_raan_deg, 0.05);
+  EXPECT_NEAR(final_value(r.run, "orbit_i"), k_target_i_deg * k_deg, 0.01 * k_deg);
+  EXPECT_NEAR(final_value(r.run, "orbit_raan"), k_target_raan_deg * k_deg, 0.05 * k_deg);
   EXPECT_GE(final_value(r.run, "propellant"), 50.0 - 1.0);
   double q_max = 0.0;
   for (double q : r.run.trajectory.column("qbar")) q_max = std::max(q_max, q);
@@ -73,7 +74,7 @@ TEST(OptimizeStrapOn, MaximumPayloadToOrbitalElementsWithTwoBurnsAndJettisonedBo
     ADD_FAILURE() << name;
     return std::size_t{0};
   };
-  EXPECT_GT(std::abs(x[index("launch_angle")]), 1.0 * std::acos(-1.0) / 180.0);
+  EXPECT_GT(std::abs(x[index("launch_angle")]), 1.0 * k_deg);
 
   // Staging as the mission states it, in the optimised run: the ground-lit boosters burn out
   // together at the end of their curve (63.3 s), the air-lit three are lit 2.2 s later, the
@@ -87,8 +88,8 @@ TEST(OptimizeStrapOn, MaximumPayloadToOrbitalElementsWithTwoBurnsAndJettisonedBo
       "  payload %.1f kg, a - R_eq %.2f km, e %.2e, i %.4f deg, RAAN %.3f deg, "
       "max q %.2f kPa, reserve %.1f kg, %d runs, %.2f s\n",
       r.best.objective, (final_value(r.run, "orbit_a") - k_r_eq_m) / 1e3,
-      final_value(r.run, "orbit_e"), final_value(r.run, "orbit_i"),
-      final_value(r.run, "orbit_raan"), q_max / 1e3, final_value(r.run, "propellant"),
+      final_value(r.run, "orbit_e"), final_value(r.run, "orbit_i") / k_deg,
+      final_value(r.run, "orbit_raan") / k_deg, q_max / 1e3, final_value(r.run, "propellant"),
       r.simulations, r.wall_time_s);
 
   // The written mission flown by the simulator at its own rk4 0.02 s.
@@ -105,7 +106,7 @@ TEST(OptimizeStrapOn, MaximumPayloadToOrbitalElementsWithTwoBurnsAndJettisonedBo
     ASSERT_EQ(run.reason, sim::StopReason::completed) << run.message;
     EXPECT_NEAR(final_value(run, "perigee_altitude"), k_target_alt_m, alt_tol_km * 1e3);
     EXPECT_NEAR(final_value(run, "apogee_altitude"), k_target_alt_m, alt_tol_km * 1e3);
-    EXPECT_NEAR(final_value(run, "orbit_i"), k_target_i_deg, i_tol_deg);
+    EXPECT_NEAR(final_value(run, "orbit_i"), k_target_i_deg * k_deg, i_tol_deg * k_deg);
   };
   // 3-DOF: the optimisation ran rk4 0.5 s; at 0.02 s the orbit moves by a few km (observed
   // 597.4 x 603.4 km, 35.000 deg). 10 km (3 times the observed miss), 0.02 deg.
@@ -122,9 +123,9 @@ TEST(OptimizeStrapOn, MaximumPayloadToOrbitalElementsWithTwoBurnsAndJettisonedBo
   expect_orbit(six, k_6dof_km, k_6dof_deg);
   std::printf("  flown: 3-DOF %.2f x %.2f km %.3f deg, 6-DOF %.2f x %.2f km %.3f deg\n",
               final_value(three, "perigee_altitude") / 1e3,
-              final_value(three, "apogee_altitude") / 1e3, final_value(three, "orbit_i"),
+              final_value(three, "apogee_altitude") / 1e3, final_value(three, "orbit_i") / k_deg,
               final_value(six, "perigee_altitude") / 1e3, final_value(six, "apogee_altitude") / 1e3,
-              final_value(six, "orbit_i"));
+              final_value(six, "orbit_i") / k_deg);
   fs::remove_all(dir);
 }
 

@@ -51,7 +51,7 @@ TEST(OptimizeFlatEarth, LinearTangentMeetsTheEndConditions) {
   ASSERT_TRUE(f.result.converged) << f.result.message;
   // Tolerances of the problem file: 1 m in altitude, 1e-4 deg in flight-path angle.
   EXPECT_NEAR(final_value(f.result.run, "altitude"), 100e3, 1.0);
-  EXPECT_NEAR(final_value(f.result.run, "gamma_inertial"), 0.0, 1e-4);
+  EXPECT_NEAR(final_value(f.result.run, "gamma_inertial"), 0.0, 1e-4 * k_deg);
   std::printf("  linear tangent (multipliers): a = %.7f, b = %.8f 1/s, v = %.4f m/s, %d runs\n",
               f.result.values_si[0], f.result.values_si[1], f.result.best.objective,
               f.result.simulations);

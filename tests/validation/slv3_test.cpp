@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "documented_orbit.hpp"
+#include "simspace/core/constants.hpp"
 #include "simspace/io/config_loader.hpp"
 #include "simspace/io/mission_loader.hpp"
 #include "simspace/sim/run.hpp"
@@ -26,6 +27,7 @@ namespace simspace {
 namespace {
 
 namespace fs = std::filesystem;
+constexpr double k_deg = constants::k_deg;
 
 // ---- Published values (examples/slv3/README.md) -----------------------------------------------
 
@@ -104,7 +106,7 @@ void print_orbit(const char* label, const sim::RunResult& r) {
       "%.1f km, inclination %.3f deg (%ld steps)\n",
       label, end.t_s, column(end, "altitude") / 1e3, column(end, "v_inertial"),
       column(end, "perigee_altitude") / 1e3, column(end, "apogee_altitude") / 1e3,
-      column(end, "orbit_i"), r.steps);
+      column(end, "orbit_i") / k_deg, r.steps);
 }
 
 TEST(Slv3, LiftOffMassAndPropellantAreThePublishedOnes) {
@@ -138,7 +140,7 @@ TEST(Slv3, SixDofReachesOrbitStagingOnBurnout) {
               k_event_time_s);
   EXPECT_NEAR(r.events.back().t_s, event_of(r, "spin_up").t_s + k_burn_s[3], k_event_time_s);
   // Spin-stabilised fourth stage: the roll rate at its ignition.
-  EXPECT_NEAR(column(event_of(r, "spin_up"), "p"), k_spin_deg_s, k_spin_tol_deg_s);
+  EXPECT_NEAR(column(event_of(r, "spin_up"), "p"), k_spin_deg_s * k_deg, k_spin_tol_deg_s * k_deg);
 }
 
 TEST(Slv3, ThreeDofAndSixDofFinalOrbitsAgree) {
@@ -154,7 +156,7 @@ TEST(Slv3, ThreeDofAndSixDofFinalOrbitsAgree) {
   EXPECT_GT(column(b, "perigee_altitude"), k_min_perigee_m);
   EXPECT_NEAR(column(a, "perigee_altitude"), column(b, "perigee_altitude"), k_perigee_agreement_m);
   EXPECT_NEAR(column(a, "apogee_altitude"), column(b, "apogee_altitude"), k_apogee_agreement_m);
-  EXPECT_NEAR(column(a, "orbit_i"), column(b, "orbit_i"), k_inclination_agreement_deg);
+  EXPECT_NEAR(column(a, "orbit_i"), column(b, "orbit_i"), k_inclination_agreement_deg * k_deg);
   testing::expect_documented_orbit(six, k_documented_6dof, "SLV-3 6-DOF");
   testing::expect_documented_orbit(three, k_documented_3dof, "SLV-3 3-DOF");
 }

@@ -18,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "simspace/core/constants.hpp"
 #include "simspace/io/mission_loader.hpp"
 #include "simspace/sim/run.hpp"
 #include "simspace/sim/trajectory.hpp"
@@ -183,15 +184,16 @@ TEST(NescTwoStage, StagesOnDepletionAtPropellantOverMassFlow) {
   EXPECT_NEAR(column(*run.stage2_burnout, "mass"), k_s2_burnout.mass_kg, k_event_mass_kg);
 
   const sim::EventRecord& end = *run.stage2_burnout;
+  constexpr double k_deg = constants::k_deg;
   std::printf(
       "NESC case 17 at stage-2 burnout, t = %.4f s: altitude %.1f km, inertial speed %.1f m/s, "
       "inertial flight-path angle %.3f deg, pitch %.3f deg\n"
       "  osculating orbit: perigee %.1f km, apogee %.1f km (altitudes above the equatorial "
       "radius), inclination %.4f deg\n",
       end.t_s, column(end, "altitude") / 1e3, column(end, "v_inertial"),
-      column(end, "gamma_inertial"), column(end, "pitch_ned"),
+      column(end, "gamma_inertial") / k_deg, column(end, "pitch_ned") / k_deg,
       column(end, "perigee_altitude") / 1e3, column(end, "apogee_altitude") / 1e3,
-      column(end, "orbit_i"));
+      column(end, "orbit_i") / k_deg);
 }
 
 /// Through stage 1 and the coast the DML's physics are the same in every framework: the state

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "simspace/core/constants.hpp"
 #include "simspace/core/error.hpp"
 #include "simspace/io/config_loader.hpp"
 #include "simspace/io/mission_loader.hpp"
@@ -44,7 +45,7 @@ const std::string k_variables =
     "  - {name: a, key: 'phases[0].guidance.linear_tangent.a', lower: 0, upper: 20}\n"
     "  - {name: b, key: 'phases[0].guidance.linear_tangent.b', upper: 0.2 Hz, lower: 0 Hz}\n";
 
-TEST(MissionProblem, ReadsVariablesObjectiveAndConstraintsInColumnUnits) {
+TEST(MissionProblem, ReadsVariablesObjectiveAndConstraintsInSi) {
   const auto p = load(write_problem(
       "good", k_variables +
                   "objective: {maximise: v_inertial, at: end, scale: 1 km/s}\n"
@@ -68,7 +69,8 @@ TEST(MissionProblem, ReadsVariablesObjectiveAndConstraintsInColumnUnits) {
   EXPECT_EQ(p->nlp.terminal[0].value.at.kind, opt::RunInstant::Kind::phase_end);
   EXPECT_DOUBLE_EQ(p->nlp.terminal[0].target, 100e3);  // altitude column in m
   EXPECT_DOUBLE_EQ(p->nlp.terminal[0].scale, 1000.0);  // default: 1000 tolerances
-  EXPECT_NEAR(p->nlp.terminal[1].target, -0.5, 1e-12);  // gamma column in deg
+  EXPECT_DOUBLE_EQ(p->nlp.terminal[1].target, -0.5 * constants::k_deg);  // gamma in rad
+  EXPECT_DOUBLE_EQ(p->nlp.terminal[1].tolerance, 0.01 * constants::k_deg);
   ASSERT_EQ(p->nlp.path.size(), 1u);
   EXPECT_DOUBLE_EQ(p->nlp.path[0].limit, 6.0);
   // One evaluation flies the mission with the values written into its keys.

@@ -88,8 +88,9 @@ TEST(FlightPhysics, CoastConservesEnergyAndAngularMomentum) {
   constexpr double k_energy_rel_tol = 1e-8;
   EXPECT_LT(worst, k_energy_rel_tol);
   // Angular momentum: the orbital plane stays put (inclination and node constant).
-  const auto inc = r.trajectory.column("orbit_i");
-  for (double i : inc) EXPECT_NEAR(i, inc.front(), 1e-8);
+  const auto inc = r.trajectory.column("orbit_i");  // rad
+  constexpr double k_inclination_tol_rad = 1e-8 * constants::k_deg;
+  for (double i : inc) EXPECT_NEAR(i, inc.front(), k_inclination_tol_rad);
 }
 
 TEST(FlightPhysics, TorqueFreeAxisymmetricBodyPrecessesAtTheAnalyticRate) {
@@ -107,12 +108,12 @@ TEST(FlightPhysics, TorqueFreeAxisymmetricBodyPrecessesAtTheAnalyticRate) {
   const auto t = r.trajectory.column("t"), q = r.trajectory.column("q"),
              rr = r.trajectory.column("r"), p = r.trajectory.column("p");
   const double lambda = (ia - it) / it * p0;
-  constexpr double k_deg = constants::k_deg;
-  constexpr double k_rate_tol_deg_s = 1e-6;  // dopri5 at 1e-10 tolerance
+  // Rates in rad/s; dopri5 at 1e-10 tolerance.
+  constexpr double k_rate_tol_rad_s = 1e-6 * constants::k_deg;
   for (std::size_t i = 0; i < t.size(); ++i) {
-    EXPECT_NEAR(p[i], p0 / k_deg, k_rate_tol_deg_s);
-    EXPECT_NEAR(q[i], wt * std::cos(lambda * t[i]) / k_deg, k_rate_tol_deg_s) << "t = " << t[i];
-    EXPECT_NEAR(rr[i], wt * std::sin(lambda * t[i]) / k_deg, k_rate_tol_deg_s) << "t = " << t[i];
+    EXPECT_NEAR(p[i], p0, k_rate_tol_rad_s);
+    EXPECT_NEAR(q[i], wt * std::cos(lambda * t[i]), k_rate_tol_rad_s) << "t = " << t[i];
+    EXPECT_NEAR(rr[i], wt * std::sin(lambda * t[i]), k_rate_tol_rad_s) << "t = " << t[i];
   }
 }
 
@@ -136,7 +137,7 @@ TEST(FlightPhysics, JetDampingReducesBodyRates) {
   // Without jet damping the pitch rate still changes (the inertia shrinks: I w' = -I' w
   // spins it up); with it, the exhaust carries angular momentum away (Thomson 1961, §7.8).
   EXPECT_LT(std::abs(with), std::abs(without));
-  EXPECT_LT(std::abs(with), 0.1 / constants::k_deg);
+  EXPECT_LT(std::abs(with), 0.1);  // rad/s: the initial rate
 }
 
 }  // namespace
@@ -145,8 +146,8 @@ TEST(FlightPhysics, JetDampingReducesBodyRates) {
 namespace simspace::sim {
 namespace {
 
-/// Pitch reached after `t_s` of a thrusting free-space burn steered by thrust-vector control
-/// toward a pitch 10 deg below the initial attitude, with a gimbal rate limit.
+/// Pitch [rad] reached after `t_s` of a thrusting free-space burn steered by thrust-vector
+/// control toward a pitch 10 deg below the initial attitude, with a gimbal rate limit.
 double pitch_after_tvc_burn(double gimbal_rate_max_rad_s, double t_s) {
   auto m = free_space_mission(make_vehicle(1000.0, 3000.0, 60e3, 300.0, Vec3(500, 40000, 40000)),
                               Dof::six);
@@ -176,9 +177,10 @@ TEST(FlightPhysics, ThrustVectorControlTurnsTheVehicleWithinItsGimbalRateLimit) 
   // 0.016 deg in 0.5 s. Before the actuator was a state, a finite rate limit froze the gimbal.
   const double free = pitch_after_tvc_burn(std::numeric_limits<double>::infinity(), 0.5);
   const double limited = pitch_after_tvc_burn(0.1 * constants::k_deg, 0.5);
-  EXPECT_NEAR(free, -0.94, 0.1);  // the 20 ms actuator lag and the cg motion: ~5 %
-  EXPECT_LT(limited, -0.005);
-  EXPECT_GT(limited, -0.03);
+  constexpr double k_deg = constants::k_deg;
+  EXPECT_NEAR(free, -0.94 * k_deg, 0.1 * k_deg);  // the 20 ms actuator lag and the cg motion: ~5 %
+  EXPECT_LT(limited, -0.005 * k_deg);
+  EXPECT_GT(limited, -0.03 * k_deg);
 }
 
 }  // namespace

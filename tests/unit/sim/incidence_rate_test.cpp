@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "free_space_mission.hpp"
-#include "simspace/core/constants.hpp"
 #include "simspace/env/table_atmosphere.hpp"
 #include "simspace/sim/run.hpp"
 #include "simspace/sim/trajectory.hpp"
@@ -51,11 +50,11 @@ TEST(IncidenceRate, C6MomentDampsAYawRateAsTheClosedForm) {
   constexpr double k_rate_tol_rad_s = 1e-9;  // dopri5 at 1e-10
   for (std::size_t i = 0; i < t.size(); ++i) {
     const double expected = k_r0 * std::exp(-k_per_izz * t[i]);
-    EXPECT_NEAR(yaw_rate[i] * constants::k_deg, expected, k_rate_tol_rad_s) << "t = " << t[i];
+    EXPECT_NEAR(yaw_rate[i], expected, k_rate_tol_rad_s) << "t = " << t[i];
     EXPECT_NEAR(aero_mz[i], -k_per_izz * k_izz * expected, k_izz * k_rate_tol_rad_s)
         << "t = " << t[i];
   }
-  EXPECT_LT(yaw_rate.back() * constants::k_deg, 0.05 * k_r0);  // 1.8 /s over 2 s: 2.7 %
+  EXPECT_LT(yaw_rate.back(), 0.05 * k_r0);  // 1.8 /s over 2 s: 2.7 %
 }
 
 }  // namespace

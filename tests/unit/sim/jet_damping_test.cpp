@@ -73,7 +73,7 @@ TEST(JetDamping, PitchRateInAConstantFlowBurnFollowsTheClosedForm) {
     const auto q = r.trajectory.column("q");
     ASSERT_GT(t.size(), 10u);
     for (std::size_t i = 0; i < t.size(); ++i) {
-      EXPECT_NEAR(q[i] * constants::k_deg, closed_form_q(t[i], jet), k_rate_tol_rad_s)
+      EXPECT_NEAR(q[i], closed_form_q(t[i], jet), k_rate_tol_rad_s)
           << "t = " << t[i] << " s, jet damping " << jet;
     }
   }

@@ -76,12 +76,13 @@ TEST(TrajectoryColumns, InertialFlightPathAngleOnARotatingEarthByHand) {
   const double a = 6378137.0, f = 1.0 / 298.257223563, e2 = f * (2.0 - f);
   const double n = a / std::sqrt(1.0 - e2 * std::sin(lat) * std::sin(lat));
   const double v_east_inertial = 200.0 + k_earth_rate * (n + h) * std::cos(lat);
-  const double expected_deg = std::atan2(300.0, std::hypot(50.0, v_east_inertial)) / k_deg;
-  const double expected_relative_deg = std::atan2(300.0, std::hypot(50.0, 200.0)) / k_deg;
-  constexpr double k_angle_tol_deg = 1e-9;  // the first row is the initial state itself
-  EXPECT_NEAR(r.trajectory.column("gamma_inertial").front(), expected_deg, k_angle_tol_deg);
-  EXPECT_NEAR(r.trajectory.column("gamma_relative").front(), expected_relative_deg,
-              k_angle_tol_deg);
+  const double expected_rad = std::atan2(300.0, std::hypot(50.0, v_east_inertial));
+  const double expected_relative_rad = std::atan2(300.0, std::hypot(50.0, 200.0));
+  constexpr double k_angle_tol_rad = 1e-9 * k_deg;  // the first row is the initial state itself
+  // The trajectory stores SI: radians.
+  EXPECT_NEAR(r.trajectory.column("gamma_inertial").front(), expected_rad, k_angle_tol_rad);
+  EXPECT_NEAR(r.trajectory.column("gamma_relative").front(), expected_relative_rad,
+              k_angle_tol_rad);
   EXPECT_NEAR(r.trajectory.column("v_inertial").front(),
               std::sqrt(50.0 * 50.0 + v_east_inertial * v_east_inertial + 300.0 * 300.0), 1e-6);
 }

@@ -29,28 +29,44 @@ constexpr double k_deg = std::numbers::pi / 180.0;
 /// one in the NLP when it misses its target by a thousand tolerances.
 constexpr double k_default_scale_per_tolerance = 1000.0;
 
-/// A trajectory column's unit as a Unit: "1" and "g0" (load factors) are plain numbers, and a
-/// space between symbols ("Pa deg") is a product.
-Unit column_unit(std::string_view column, const SourceLocation& where) {
-  const std::string unit(sim::trajectory_columns()[sim::column_index(column)].unit);
-  if (unit == "1" || unit == "g0") {
-    return Unit{1.0, Dim::dimensionless};
+const sim::ColumnInfo& column_info(std::string_view column) {
+  return sim::trajectory_columns()[sim::column_index(column)];
+}
+
+/// The dimension of a trajectory column, from its SI unit: "1" is a plain number, and a space
+/// between symbols ("Pa rad") is a product.
+Dimension column_dimension(std::string_view column, const SourceLocation& where) {
+  const std::string unit(column_info(column).unit);
+  if (unit == "1") {
+    return Dim::dimensionless;
   }
   std::string product = unit;
   for (char& c : product) {
     if (c == ' ') c = '*';
   }
-  return parse_unit(product, where);
+  return parse_unit(product, where).dim;
 }
 
-/// Reads a quantity of a trajectory column (in SI as written) into the column's units.
+/// Reads a quantity of a trajectory column, in SI (the column's stored unit).
 double column_quantity(const ConfigNode& node, std::string_view column) {
-  const Unit u = column_unit(column, node.where());
-  return node.quantity(u.dim) / u.factor_to_si;
+  return node.quantity(column_dimension(column, node.where()));
 }
 
+/// The unit in which the outputs show a column (its written unit, e.g. deg).
 std::string column_unit_text(std::string_view column) {
-  return std::string(sim::trajectory_columns()[sim::column_index(column)].unit);
+  return std::string(column_info(column).written_unit);
+}
+
+/// An SI value of a column in its written unit.
+double written(std::string_view column, double value_si) {
+  return column_info(column).written(value_si);
+}
+
+/// The objective's value as the outputs show it: a trajectory column in its written unit, a
+/// design variable as given (SI).
+double written_objective(const MissionProblem& p, double value) {
+  const opt::MissionObjective& o = p.nlp.objective;
+  return o.design_variable >= 0 ? value : written(o.value.column, value);
 }
 
 /// The text of an SI value of dimension `dim` in a mission file: angles in degrees.
@@ -451,7 +467,7 @@ std::string progress_line(const MissionProblem& p, const opt::MissionIterate& it
   const double shown =
       o.design_variable >= 0
           ? to_display(it.point.objective, p.keys[static_cast<std::size_t>(o.design_variable)].dim)
-          : it.point.objective;
+          : written_objective(p, it.point.objective);
   std::string line =
       fmt::format("  iteration {:3d}  runs {:6d}  {} {:.8g}  violation/tolerance {:.3g}",
                   it.iteration, it.simulations, name, shown, it.point.max_violation);
@@ -486,12 +502,18 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
     for (const std::string& h : constraint_headers) out << "," << h;
     out << "\n";
     for (const opt::MissionIterate& it : r.iterations) {
-      out << it.iteration << "," << it.simulations << "," << fmt::format("{:.12g}", it.point.objective)
-          << "," << fmt::format("{:.6g}", it.point.max_violation);
+      out << it.iteration << "," << it.simulations << ","
+          << fmt::format("{:.12g}", written_objective(p, it.point.objective)) << ","
+          << fmt::format("{:.6g}", it.point.max_violation);
       for (std::size_t i = 0; i < p.keys.size(); ++i) {
         out << "," << fmt::format("{:.12g}", to_display(it.point.values_si[i], p.keys[i].dim));
       }
-      for (double c : it.point.constraints) out << "," << fmt::format("{:.12g}", c);
+      for (std::size_t k = 0; k < it.point.constraints.size(); ++k) {
+        const double c = it.point.constraints[k];
+        const bool terminal = k < p.nlp.terminal.size();  // then path functionals (plain numbers)
+        out << ","
+            << fmt::format("{:.12g}", terminal ? written(p.nlp.terminal[k].value.column, c) : c);
+      }
       out << "\n";
     }
   }
@@ -531,8 +553,10 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
       {"sense", o.maximise ? "maximise" : "minimise"},
       {"name", o.design_variable >= 0 ? p.nlp.variables[static_cast<std::size_t>(o.design_variable)].name
                                       : o.value.column},
-      {"initial", r.iterations.empty() ? r.best.objective : r.iterations.front().point.objective},
-      {"optimum", r.best.objective}};
+      {"initial", written_objective(p, r.iterations.empty()
+                                           ? r.best.objective
+                                           : r.iterations.front().point.objective)},
+      {"optimum", written_objective(p, r.best.objective)}};
   nlohmann::json cons = nlohmann::json::array();
   const auto sense_text = [](opt::ConstraintSense s) {
     return s == opt::ConstraintSense::equal ? "equals" : s == opt::ConstraintSense::at_least ? "min" : "max";
@@ -541,9 +565,10 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
     const opt::TerminalConstraint& c = p.nlp.terminal[k];
     const double v = r.best.constraints.at(k);
     const double miss = opt::terminal_violation(c, v);
-    cons.push_back({{"name", c.label}, {"variable", c.value.column},
-                    {"unit", column_unit_text(c.value.column)}, {sense_text(c.sense), c.target},
-                    {"value", v}, {"tolerance", c.tolerance}, {"met", miss <= c.tolerance}});
+    const std::string& col = c.value.column;
+    cons.push_back({{"name", c.label}, {"variable", col}, {"unit", column_unit_text(col)},
+                    {sense_text(c.sense), written(col, c.target)}, {"value", written(col, v)},
+                    {"tolerance", written(col, c.tolerance)}, {"met", miss <= c.tolerance}});
   }
   for (std::size_t k = 0; k < p.nlp.path.size(); ++k) {
     const opt::PathConstraint& c = p.nlp.path[k];
@@ -551,9 +576,10 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
     const double excess =
         c.sense == opt::ConstraintSense::at_most ? extreme - c.limit : c.limit - extreme;
     cons.push_back({{"name", c.label}, {"variable", c.column}, {"unit", column_unit_text(c.column)},
-                    {"path", true}, {sense_text(c.sense), c.limit}, {"extreme", extreme},
+                    {"path", true}, {sense_text(c.sense), written(c.column, c.limit)},
+                    {"extreme", written(c.column, extreme)},
                     {"functional", r.best.constraints.at(p.nlp.terminal.size() + k)},
-                    {"tolerance", c.tolerance}, {"met", excess <= c.tolerance}});
+                    {"tolerance", written(c.column, c.tolerance)}, {"met", excess <= c.tolerance}});
   }
   j["constraints"] = cons;
   j["equality_multipliers"] = std::vector<double>(r.nlp.equality_multipliers.data(),

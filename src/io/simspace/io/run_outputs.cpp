@@ -7,6 +7,8 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "simspace/core/error.hpp"
 #include "simspace/sim/trajectory.hpp"
@@ -37,25 +39,29 @@ constexpr const char* k_state_columns[] = {"altitude",
                                            "apogee_altitude",
                                            "orbit_i"};
 
+/// The column `name` of a row (SI) in its written unit.
+double written(const std::vector<double>& row, std::string_view name) {
+  const std::size_t k = sim::column_index(name);
+  return sim::trajectory_columns()[k].written(row[k]);
+}
+
 nlohmann::json state_json(const std::vector<double>& row) {
   nlohmann::json j = nlohmann::json::object();
-  const auto cols = sim::trajectory_columns();
   for (const char* name : k_state_columns) {
-    const std::size_t k = sim::column_index(name);
-    j[fmt::format("{}_{}", name, cols[k].unit == "1" ? "" : std::string(cols[k].unit))] =
-        number_or_null(row[k]);
+    const std::string_view unit = sim::trajectory_columns()[sim::column_index(name)].written_unit;
+    j[fmt::format("{}_{}", name, unit == "1" ? "" : std::string(unit))] =
+        number_or_null(written(row, name));
   }
   return j;
 }
 
-/// Maximum of a column over the rows, with its time and phase.
+/// Maximum of a column over the rows (compared in its written unit), with its time and phase.
 nlohmann::json maximum(const sim::Trajectory& tr, const char* name, bool absolute) {
-  const std::size_t k = sim::column_index(name);
-  const std::size_t kt = sim::column_index("t");
   double best = -std::numeric_limits<double>::infinity();
   std::size_t at = 0;
   for (std::size_t i = 0; i < tr.rows.size(); ++i) {
-    const double v = absolute ? std::abs(tr.rows[i][k]) : tr.rows[i][k];
+    const double w = written(tr.rows[i], name);
+    const double v = absolute ? std::abs(w) : w;
     if (std::isfinite(v) && v > best) {
       best = v;
       at = i;
@@ -63,8 +69,8 @@ nlohmann::json maximum(const sim::Trajectory& tr, const char* name, bool absolut
   }
   if (tr.rows.empty() || !std::isfinite(best)) return nullptr;
   return {{"value", best},
-          {"unit", std::string(sim::trajectory_columns()[k].unit)},
-          {"t_s", tr.rows[at][kt]},
+          {"unit", std::string(sim::trajectory_columns()[sim::column_index(name)].written_unit)},
+          {"t_s", written(tr.rows[at], "t")},
           {"phase", tr.phase_names.at(tr.phase_of_row[at])}};
 }
 
@@ -86,13 +92,14 @@ void write_atomically(const std::filesystem::path& path,
 void write_trajectory_csv(const sim::Trajectory& trajectory, std::ostream& out) {
   const auto cols = sim::trajectory_columns();
   for (std::size_t k = 0; k < cols.size(); ++k) {
-    out << cols[k].name << " [" << cols[k].unit << "]";
+    out << cols[k].name << " [" << cols[k].written_unit << "]";
     out << (k == 0 ? ",phase," : (k + 1 < cols.size() ? "," : "\n"));
   }
   for (std::size_t i = 0; i < trajectory.rows.size(); ++i) {
     const auto& row = trajectory.rows[i];
     for (std::size_t k = 0; k < row.size(); ++k) {
-      if (std::isfinite(row[k])) out << fmt::format("{:.10g}", row[k]);
+      const double value = cols[k].written(row[k]);
+      if (std::isfinite(value)) out << fmt::format("{:.10g}", value);
       if (k == 0) out << "," << trajectory.phase_names.at(trajectory.phase_of_row[i]);
       out << (k + 1 < row.size() ? "," : "\n");
     }
@@ -127,7 +134,7 @@ nlohmann::json run_summary(const sim::MissionConfig& mission, const sim::RunResu
                  {"altitude", maximum(tr, "altitude", false)}};
   if (!tr.rows.empty()) {
     const auto& last = tr.rows.back();
-    auto col = [&](const char* name) { return number_or_null(last[sim::column_index(name)]); };
+    auto col = [&](const char* name) { return number_or_null(written(last, name)); };
     j["final_state"] = state_json(last);
     j["final_orbit"] = {{"semi_major_axis_m", col("orbit_a")},
                         {"eccentricity", col("orbit_e")},

@@ -12,11 +12,13 @@
 
 namespace simspace::io {
 
-/// Writes the trajectory: a header row "name [unit]" per column (with a `phase` column after
-/// the time), then one row per sample; numbers with 10 significant digits, NaN as empty.
+/// Writes the trajectory: a header row "name [unit]" per column, in its written unit (with a
+/// `phase` column after the time), then one row per sample, each stored SI value converted to
+/// the written unit (ColumnInfo::written); numbers with 10 significant digits, NaN as empty.
 void write_trajectory_csv(const sim::Trajectory& trajectory, std::ostream& out);
 
-/// The JSON summary of a run.
+/// The JSON summary of a run; trajectory values in their written units (key suffixes and
+/// "unit" fields name them).
 nlohmann::json run_summary(const sim::MissionConfig& mission, const sim::RunResult& result);
 
 /// Files written by write_run_outputs.

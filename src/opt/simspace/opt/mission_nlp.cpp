@@ -47,7 +47,7 @@ const std::vector<double>& row_at(const sim::RunResult& run, const RunInstant& a
 }
 
 /// xi samples of a path constraint (scaled, >= 0 when satisfied), their times, and the
-/// largest excess over the limit in column units.
+/// largest excess over the limit [SI].
 struct PathSamples {
   std::vector<double> t_s;
   std::vector<double> xi;

@@ -46,7 +46,7 @@ struct RunInstant {
   std::string phase;  ///< for phase_end
 };
 
-/// A value of a finished run: trajectory column `column` (in its column units, e.g. m, deg)
+/// A value of a finished run: trajectory column `column` (in SI, e.g. m, rad)
 /// at `at`.
 struct RunValue {
   std::string column;
@@ -64,10 +64,10 @@ enum class ConstraintSense {
 /// value is a run value or a design variable.
 struct TerminalConstraint {
   std::string label;            ///< name in outputs
-  RunValue value;               ///< the constrained quantity (column units) ...
+  RunValue value;               ///< the constrained quantity [SI] ...
   int design_variable = -1;     ///< ... or, if >= 0, this design variable [SI]
   ConstraintSense sense = ConstraintSense::equal;
-  double target = 0.0;     ///< in the units of the value (column units or SI)
+  double target = 0.0;     ///< in the units of the value [SI]
   double scale = 1.0;      ///< characteristic size > 0 (same units): the NLP sees value / scale
   double tolerance = 0.0;  ///< acceptable |violation| (same units) >= 0: the stopping test
 };
@@ -80,9 +80,9 @@ struct PathConstraint {
   std::string label;
   std::string column;                  ///< e.g. "qbar", "q_alpha", "axial_load_factor"
   ConstraintSense sense = ConstraintSense::at_most;  ///< at_most or at_least (not equal)
-  double limit = 0.0;                  ///< column units
-  double scale = 1.0;                  ///< column units > 0
-  double tolerance = 0.0;              ///< acceptable excess of the limit, column units >= 0
+  double limit = 0.0;                  ///< [SI], the column's unit
+  double scale = 1.0;                  ///< [SI] > 0
+  double tolerance = 0.0;              ///< acceptable excess of the limit [SI] >= 0
   std::vector<std::string> phases;     ///< only rows of these phases; empty: every row
   PathConstraintConstants constants;   ///< A, B, C_max, C_min of eq. 59 (xi in scaled units)
 };
@@ -90,7 +90,7 @@ struct PathConstraint {
 /// The objective: minimise or maximise a run value or a design variable.
 struct MissionObjective {
   bool maximise = false;
-  RunValue value;            ///< run value (column units) ...
+  RunValue value;            ///< run value [SI] ...
   int design_variable = -1;  ///< ... or, if >= 0, this design variable [SI]
   double scale = 1.0;        ///< characteristic size > 0: the NLP minimises +-value / scale
 };
@@ -124,7 +124,7 @@ struct MissionNlpOptions {
 struct MissionEvaluation {
   int simulation = 0;               ///< 1-based count of runs so far
   std::vector<double> values_si;    ///< design values
-  double objective = 0.0;           ///< objective value (its own units, not scaled, not negated)
+  double objective = 0.0;           ///< objective value [SI] (not scaled, not negated)
   double max_violation = 0.0;       ///< largest violation / tolerance (<= 1: within tolerance)
   std::vector<double> constraints;  ///< each terminal value then each path functional T_s
   sim::StopReason stop = sim::StopReason::completed;
@@ -165,7 +165,7 @@ void validate(const MissionNlp& problem);
 /// InputError for an unknown column.
 double read_run_value(const sim::RunResult& run, const RunValue& value);
 
-/// |violation| of a terminal constraint for `value` (its units): |value - target| for an
+/// |violation| of a terminal constraint for `value` [SI]: |value - target| for an
 /// equality, the shortfall beyond the bound for an inequality (0 when met).
 double terminal_violation(const TerminalConstraint& constraint, double value);
 

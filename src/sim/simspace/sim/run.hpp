@@ -41,7 +41,7 @@ struct EventRecord {
   bool ends_phase = false;  ///< the event ended its phase (an end condition that fired)
   int motor = -1;           ///< for a burnout, the motor's index in the vehicle
   double t_s = 0.0;
-  std::vector<double> sample;  ///< the trajectory columns at that instant
+  std::vector<double> sample;  ///< the trajectory columns at that instant [SI]
 };
 
 /// The outcome of a run.

@@ -17,79 +17,96 @@ namespace {
 
 using constants::k_deg;
 
+/// A column stored and written in the same SI unit.
+constexpr ColumnInfo si(std::string_view name, std::string_view unit, std::string_view what) {
+  return {name, unit, unit, 1.0, what};
+}
+/// An angle: stored in rad, written in deg.
+constexpr ColumnInfo angle(std::string_view name, std::string_view what) {
+  return {name, "rad", "deg", k_deg, what};
+}
+/// An angular rate: stored in rad/s, written in deg/s.
+constexpr ColumnInfo angular_rate(std::string_view name, std::string_view what) {
+  return {name, "rad/s", "deg/s", k_deg, what};
+}
+/// A load factor: a ratio (non-gravitational acceleration / g0), written as multiples of g0.
+constexpr ColumnInfo load_factor(std::string_view name, std::string_view what) {
+  return {name, "1", "g0", 1.0, what};
+}
+
 constexpr std::array k_columns = {
-    ColumnInfo{"t", "s", "mission time"},
-    ColumnInfo{"altitude", "m", "geometric altitude above the ellipsoid"},
-    ColumnInfo{"latitude", "deg", "geodetic latitude"},
-    ColumnInfo{"longitude", "deg", "longitude, east positive"},
-    ColumnInfo{"downrange", "m", "great-circle distance from the launch site (sphere of radius a)"},
-    ColumnInfo{"crossrange", "m", "launch topocentric y (left of the launch azimuth)"},
-    ColumnInfo{"v_inertial", "m/s", "inertial speed"},
-    ColumnInfo{"v_relative", "m/s", "earth-relative speed"},
-    ColumnInfo{"gamma_inertial", "deg", "inertial flight-path angle above the local horizontal"},
-    ColumnInfo{"gamma_relative", "deg", "earth-relative flight-path angle"},
-    ColumnInfo{"heading", "deg", "azimuth of the earth-relative velocity"},
-    ColumnInfo{"v_north", "m/s", "earth-relative velocity, north"},
-    ColumnInfo{"v_east", "m/s", "earth-relative velocity, east"},
-    ColumnInfo{"v_down", "m/s", "earth-relative velocity, down"},
-    ColumnInfo{"mach", "1", "Mach number"},
-    ColumnInfo{"qbar", "Pa", "dynamic pressure"},
-    ColumnInfo{"alpha", "deg", "angle of attack"},
-    ColumnInfo{"beta", "deg", "sideslip"},
-    ColumnInfo{"alpha_p", "deg", "pitch incidence (eq. 11)"},
-    ColumnInfo{"alpha_y", "deg", "yaw incidence (eq. 11)"},
-    ColumnInfo{"alpha_total", "deg", "total incidence (eq. 12)"},
-    ColumnInfo{"q_alpha", "Pa deg", "dynamic pressure times total incidence"},
-    ColumnInfo{"axial_load_factor", "g0", "non-gravitational acceleration along body x / g0"},
-    ColumnInfo{"load_factor", "g0", "magnitude of the non-gravitational acceleration / g0"},
-    ColumnInfo{"thrust", "N", "total thrust"},
-    ColumnInfo{"drag", "N", "aerodynamic force opposite to the air-relative velocity"},
-    ColumnInfo{"mass", "kg", "vehicle mass"},
-    ColumnInfo{"cg_x", "m", "centre of mass, body x from the reference point"},
-    ColumnInfo{"yaw_ned", "deg", "3-2-1 yaw from local NED"},
-    ColumnInfo{"pitch_ned", "deg", "3-2-1 pitch from local NED"},
-    ColumnInfo{"roll_ned", "deg", "3-2-1 roll from local NED"},
-    ColumnInfo{"yaw_launch", "deg", "3-2-1 yaw from the launch-site NED frame (earth-fixed)"},
-    ColumnInfo{"pitch_launch", "deg", "3-2-1 pitch from the launch-site NED frame"},
-    ColumnInfo{"roll_launch", "deg", "3-2-1 roll from the launch-site NED frame"},
-    ColumnInfo{"p", "deg/s", "roll rate, body x, relative to ECI"},
-    ColumnInfo{"q", "deg/s", "pitch rate, body y, relative to ECI"},
-    ColumnInfo{"r", "deg/s", "yaw rate, body z, relative to ECI"},
-    ColumnInfo{"u", "m/s", "earth-relative velocity, body x"},
-    ColumnInfo{"v", "m/s", "earth-relative velocity, body y"},
-    ColumnInfo{"w", "m/s", "earth-relative velocity, body z"},
-    ColumnInfo{"topo_x", "m", "position in the launch topocentric frame, downrange axis"},
-    ColumnInfo{"topo_y", "m", "position in the launch topocentric frame, left axis"},
-    ColumnInfo{"topo_z", "m", "position in the launch topocentric frame, up axis"},
-    ColumnInfo{"ecef_x", "m", "geocentric (ECEF) position x"},
-    ColumnInfo{"ecef_y", "m", "geocentric (ECEF) position y"},
-    ColumnInfo{"ecef_z", "m", "geocentric (ECEF) position z"},
-    ColumnInfo{"eci_x", "m", "inertial position x"},
-    ColumnInfo{"eci_y", "m", "inertial position y"},
-    ColumnInfo{"eci_z", "m", "inertial position z"},
-    ColumnInfo{"radar_range", "m", "range from the tracking station (eq. 35-36)"},
-    ColumnInfo{"radar_azimuth", "deg", "azimuth from the tracking station"},
-    ColumnInfo{"radar_elevation", "deg", "elevation from the tracking station"},
-    ColumnInfo{"orbit_a", "m", "osculating semi-major axis"},
-    ColumnInfo{"orbit_e", "1", "osculating eccentricity"},
-    ColumnInfo{"orbit_i", "deg", "inclination"},
-    ColumnInfo{"orbit_raan", "deg", "right ascension of the ascending node (ECI)"},
-    ColumnInfo{"orbit_argp", "deg", "argument of perigee"},
-    ColumnInfo{"orbit_nu", "deg", "true anomaly"},
-    ColumnInfo{"perigee_altitude", "m", "perigee radius minus the equatorial radius"},
-    ColumnInfo{"apogee_altitude", "m", "apogee radius minus the equatorial radius"},
-    ColumnInfo{"temperature", "K", "ambient temperature"},
-    ColumnInfo{"pressure", "Pa", "ambient pressure"},
-    ColumnInfo{"density", "kg/m^3", "ambient density"},
-    ColumnInfo{"speed_of_sound", "m/s", "speed of sound"},
-    ColumnInfo{"gravity", "m/s^2", "magnitude of the gravitational acceleration"},
-    ColumnInfo{"aero_fx", "N", "aerodynamic force, body x"},
-    ColumnInfo{"aero_fy", "N", "aerodynamic force, body y"},
-    ColumnInfo{"aero_fz", "N", "aerodynamic force, body z"},
-    ColumnInfo{"aero_mx", "N m", "aerodynamic moment about the cg, body x"},
-    ColumnInfo{"aero_my", "N m", "aerodynamic moment about the cg, body y"},
-    ColumnInfo{"aero_mz", "N m", "aerodynamic moment about the cg, body z"},
-    ColumnInfo{"propellant", "kg", "propellant left in all attached tanks"},
+    si("t", "s", "mission time"),
+    si("altitude", "m", "geometric altitude above the ellipsoid"),
+    angle("latitude", "geodetic latitude"),
+    angle("longitude", "longitude, east positive"),
+    si("downrange", "m", "great-circle distance from the launch site (sphere of radius a)"),
+    si("crossrange", "m", "launch topocentric y (left of the launch azimuth)"),
+    si("v_inertial", "m/s", "inertial speed"),
+    si("v_relative", "m/s", "earth-relative speed"),
+    angle("gamma_inertial", "inertial flight-path angle above the local horizontal"),
+    angle("gamma_relative", "earth-relative flight-path angle"),
+    angle("heading", "azimuth of the earth-relative velocity"),
+    si("v_north", "m/s", "earth-relative velocity, north"),
+    si("v_east", "m/s", "earth-relative velocity, east"),
+    si("v_down", "m/s", "earth-relative velocity, down"),
+    si("mach", "1", "Mach number"),
+    si("qbar", "Pa", "dynamic pressure"),
+    angle("alpha", "angle of attack"),
+    angle("beta", "sideslip"),
+    angle("alpha_p", "pitch incidence (eq. 11)"),
+    angle("alpha_y", "yaw incidence (eq. 11)"),
+    angle("alpha_total", "total incidence (eq. 12)"),
+    ColumnInfo{"q_alpha", "Pa rad", "Pa deg", k_deg, "dynamic pressure times total incidence"},
+    load_factor("axial_load_factor", "non-gravitational acceleration along body x / g0"),
+    load_factor("load_factor", "magnitude of the non-gravitational acceleration / g0"),
+    si("thrust", "N", "total thrust"),
+    si("drag", "N", "aerodynamic force opposite to the air-relative velocity"),
+    si("mass", "kg", "vehicle mass"),
+    si("cg_x", "m", "centre of mass, body x from the reference point"),
+    angle("yaw_ned", "3-2-1 yaw from local NED"),
+    angle("pitch_ned", "3-2-1 pitch from local NED"),
+    angle("roll_ned", "3-2-1 roll from local NED"),
+    angle("yaw_launch", "3-2-1 yaw from the launch-site NED frame (earth-fixed)"),
+    angle("pitch_launch", "3-2-1 pitch from the launch-site NED frame"),
+    angle("roll_launch", "3-2-1 roll from the launch-site NED frame"),
+    angular_rate("p", "roll rate, body x, relative to ECI"),
+    angular_rate("q", "pitch rate, body y, relative to ECI"),
+    angular_rate("r", "yaw rate, body z, relative to ECI"),
+    si("u", "m/s", "earth-relative velocity, body x"),
+    si("v", "m/s", "earth-relative velocity, body y"),
+    si("w", "m/s", "earth-relative velocity, body z"),
+    si("topo_x", "m", "position in the launch topocentric frame, downrange axis"),
+    si("topo_y", "m", "position in the launch topocentric frame, left axis"),
+    si("topo_z", "m", "position in the launch topocentric frame, up axis"),
+    si("ecef_x", "m", "geocentric (ECEF) position x"),
+    si("ecef_y", "m", "geocentric (ECEF) position y"),
+    si("ecef_z", "m", "geocentric (ECEF) position z"),
+    si("eci_x", "m", "inertial position x"),
+    si("eci_y", "m", "inertial position y"),
+    si("eci_z", "m", "inertial position z"),
+    si("radar_range", "m", "range from the tracking station (eq. 35-36)"),
+    angle("radar_azimuth", "azimuth from the tracking station"),
+    angle("radar_elevation", "elevation from the tracking station"),
+    si("orbit_a", "m", "osculating semi-major axis"),
+    si("orbit_e", "1", "osculating eccentricity"),
+    angle("orbit_i", "inclination"),
+    angle("orbit_raan", "right ascension of the ascending node (ECI)"),
+    angle("orbit_argp", "argument of perigee"),
+    angle("orbit_nu", "true anomaly"),
+    si("perigee_altitude", "m", "perigee radius minus the equatorial radius"),
+    si("apogee_altitude", "m", "apogee radius minus the equatorial radius"),
+    si("temperature", "K", "ambient temperature"),
+    si("pressure", "Pa", "ambient pressure"),
+    si("density", "kg/m^3", "ambient density"),
+    si("speed_of_sound", "m/s", "speed of sound"),
+    si("gravity", "m/s^2", "magnitude of the gravitational acceleration"),
+    si("aero_fx", "N", "aerodynamic force, body x"),
+    si("aero_fy", "N", "aerodynamic force, body y"),
+    si("aero_fz", "N", "aerodynamic force, body z"),
+    si("aero_mx", "N m", "aerodynamic moment about the cg, body x"),
+    si("aero_my", "N m", "aerodynamic moment about the cg, body y"),
+    si("aero_mz", "N m", "aerodynamic moment about the cg, body z"),
+    si("propellant", "kg", "propellant left in all attached tanks"),
 };
 
 }  // namespace
@@ -189,48 +206,48 @@ std::vector<double> sample_trajectory(FlightSystem& system, const DiscreteState&
   o.reserve(k_columns.size());
   o.push_back(t);
   o.push_back(s(v.altitude));
-  o.push_back(s(v.latitude) / k_deg);
-  o.push_back(s(v.longitude) / k_deg);
+  o.push_back(s(v.latitude));
+  o.push_back(s(v.longitude));
   o.push_back(arc * re);
   o.push_back(topo.y());
   o.push_back(v_in);
   o.push_back(v_rel);
-  o.push_back(fpa(v_eci_ned) / k_deg);
-  o.push_back(fpa(v_ned) / k_deg);
-  o.push_back(std::atan2(v_ned.y(), v_ned.x()) / k_deg);
+  o.push_back(fpa(v_eci_ned));
+  o.push_back(fpa(v_ned));
+  o.push_back(std::atan2(v_ned.y(), v_ned.x()));
   o.push_back(v_ned.x());
   o.push_back(v_ned.y());
   o.push_back(v_ned.z());
   o.push_back(s(v.mach));
   o.push_back(s(v.qbar));
-  o.push_back(s(v.alpha) / k_deg);
-  o.push_back(s(v.beta) / k_deg);
-  o.push_back(s(v.alpha_p) / k_deg);
-  o.push_back(s(v.alpha_y) / k_deg);
-  o.push_back(s(v.alpha_total) / k_deg);
-  o.push_back(s(v.qbar) * s(v.alpha_total) / k_deg);
+  o.push_back(s(v.alpha));
+  o.push_back(s(v.beta));
+  o.push_back(s(v.alpha_p));
+  o.push_back(s(v.alpha_y));
+  o.push_back(s(v.alpha_total));
+  o.push_back(s(v.qbar) * s(v.alpha_total));
   o.push_back(f_nongrav.x() / (mass * g0));
   o.push_back(f_nongrav.norm() / (mass * g0));
   o.push_back(s(v.thrust));
   o.push_back(drag);
   o.push_back(mass);
   o.push_back(v3(v.cg_body).x());
-  for (int i = 0; i < 3; ++i) o.push_back(euler_ned[i] / k_deg);
-  for (int i = 0; i < 3; ++i) o.push_back(euler_launch[i] / k_deg);
-  for (int i = 0; i < 3; ++i) o.push_back(omega[i] / k_deg);
+  for (int i = 0; i < 3; ++i) o.push_back(euler_ned[i]);
+  for (int i = 0; i < 3; ++i) o.push_back(euler_launch[i]);
+  for (int i = 0; i < 3; ++i) o.push_back(omega[i]);
   for (int i = 0; i < 3; ++i) o.push_back(v_body[i]);
   for (int i = 0; i < 3; ++i) o.push_back(topo[i]);
   for (int i = 0; i < 3; ++i) o.push_back(r_ecef[i]);
   for (int i = 0; i < 3; ++i) o.push_back(r_eci[i]);
   o.push_back(radar.range_m);
-  o.push_back(radar.azimuth_rad / k_deg);
-  o.push_back(radar.elevation_rad / k_deg);
+  o.push_back(radar.azimuth_rad);
+  o.push_back(radar.elevation_rad);
   o.push_back(orbit_ok ? el.semi_major_axis_m : nan);
   o.push_back(orbit_ok ? el.eccentricity : nan);
-  o.push_back(orbit_ok ? el.inclination_rad / k_deg : nan);
-  o.push_back(orbit_ok ? el.raan_rad / k_deg : nan);
-  o.push_back(orbit_ok ? el.arg_perigee_rad / k_deg : nan);
-  o.push_back(orbit_ok ? el.true_anomaly_rad / k_deg : nan);
+  o.push_back(orbit_ok ? el.inclination_rad : nan);
+  o.push_back(orbit_ok ? el.raan_rad : nan);
+  o.push_back(orbit_ok ? el.arg_perigee_rad : nan);
+  o.push_back(orbit_ok ? el.true_anomaly_rad : nan);
   o.push_back(orbit_ok ? el.perigee_radius_m - re : nan);
   o.push_back(orbit_ok ? el.apogee_radius_m - re : nan);
   o.push_back(s(v.temperature));

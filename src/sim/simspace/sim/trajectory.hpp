@@ -12,11 +12,20 @@
 
 namespace simspace::sim {
 
-/// A column of the trajectory: name, unit of the stored values, and meaning.
+/// A column of the trajectory: name, the SI unit of the stored values, the unit the writers
+/// (trajectory.csv, summary.json) print it in, and meaning. Values are stored in SI (angles in
+/// rad); only the writers apply `written_unit`.
 struct ColumnInfo {
   std::string_view name;
-  std::string_view unit;
+  std::string_view unit;          ///< SI unit of the stored values ("rad", "m/s", "1" ...)
+  std::string_view written_unit;  ///< unit of the written files ("deg" for angles)
+  /// One written unit in SI (k_deg for deg, 1 where the written unit is the SI one): a value
+  /// is written as stored / written_unit_si.
+  double written_unit_si = 1.0;
   std::string_view description;
+
+  /// A stored (SI) value of this column in its written unit.
+  constexpr double written(double value_si) const { return value_si / written_unit_si; }
 };
 
 /// The columns, in order (documented in docs/outputs.md).
@@ -25,12 +34,12 @@ std::span<const ColumnInfo> trajectory_columns();
 /// Index of the column called `name`; throws InputError listing the names if unknown.
 std::size_t column_index(std::string_view name);
 
-/// Rows of samples; values are in the column units (angles in degrees).
+/// Rows of samples; values are in SI, in each column's `unit` (angles in radians).
 struct Trajectory {
   std::vector<std::vector<double>> rows;
   std::vector<std::size_t> phase_of_row;  ///< index into the mission's phases
   std::vector<std::string> phase_names;
-  /// The column `name` as a vector over the rows.
+  /// The column `name` as a vector over the rows, in SI.
   std::vector<double> column(std::string_view name) const;
 };
 
