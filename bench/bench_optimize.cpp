@@ -12,10 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "simspace/hste/sizing_study.hpp"
 #include "simspace/io/config_loader.hpp"
 #include "simspace/io/mission_problem.hpp"
 #include "simspace/io/sizing_study.hpp"
-#include "simspace/opt/mission_nlp.hpp"
+#include "simspace/trajopt/mission_nlp.hpp"
 #include "simspace/sim/flight_model.hpp"
 #include "simspace/sim/run.hpp"
 
@@ -23,7 +24,8 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace io = simspace::io;
-namespace opt = simspace::opt;
+namespace hste = simspace::hste;
+namespace trajopt = simspace::trajopt;
 namespace sim = simspace::sim;
 
 fs::path example(const std::string& name) {
@@ -40,7 +42,7 @@ std::shared_ptr<io::MissionProblem> slv3_problem() { return problem("slv3_max_pa
 
 std::vector<double> initial_values(const io::MissionProblem& p) {
   std::vector<double> v;
-  for (const opt::DesignVariable& d : p.nlp.variables) v.push_back(d.initial);
+  for (const trajopt::DesignVariable& d : p.nlp.variables) v.push_back(d.initial);
   return v;
 }
 
@@ -84,11 +86,11 @@ BENCHMARK(BM_Level2_FlyMission)->Unit(benchmark::kMillisecond);
 void solve(benchmark::State& state, const std::string& method,
            const std::string& name = "slv3_max_payload.yaml") {
   const auto p = problem(name);
-  opt::MissionNlpOptions o = p->options;
+  trajopt::MissionNlpOptions o = p->options;
   o.method = method;
-  opt::MissionNlpResult r;
+  trajopt::MissionNlpResult r;
   for (auto _ : state) {
-    r = opt::solve_mission_nlp(p->nlp, o);
+    r = trajopt::solve_mission_nlp(p->nlp, o);
   }
   state.counters["runs"] = r.simulations;
   state.counters["payload_kg"] = r.best.objective;
@@ -126,7 +128,9 @@ void sizing(benchmark::State& state, const std::string& name, int level) {
   std::ostream discard(nullptr);
   for (auto _ : state) {
     const io::ConfigNode root = io::load_config(file);
-    benchmark::DoNotOptimize(io::run_sizing_study(root.at("staging"), level, out, discard));
+    const hste::SizingStudy study = io::read_sizing_study(root.at("staging"), level);
+    benchmark::DoNotOptimize(
+        io::write_sizing_study(study, hste::run_sizing_study(study), out, discard));
   }
 }
 

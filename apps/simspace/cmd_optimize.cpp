@@ -16,10 +16,12 @@
 
 #include "commands.hpp"
 #include "simspace/core/error.hpp"
+#include "simspace/hste/sizing_study.hpp"
 #include "simspace/io/config_loader.hpp"
+#include "simspace/io/loader_support.hpp"
 #include "simspace/io/mission_problem.hpp"
 #include "simspace/io/sizing_study.hpp"
-#include "simspace/opt/mission_nlp.hpp"
+#include "simspace/trajopt/mission_nlp.hpp"
 
 namespace simspace::app {
 namespace {
@@ -103,7 +105,12 @@ int optimize(const OptimizeOptions& o) {
   }
   nlohmann::json staging;
   if (has_staging) {
-    staging = io::run_sizing_study(root.at("staging"), o.level, dir, log);
+    const io::ConfigNode& section = root.at("staging");
+    const hste::SizingStudy study = io::read_sizing_study(section, o.level);
+    // The solvers' InputErrors (keyed only) are reported at the section.
+    const hste::SizingStudyResult sized =
+        io::located(section, [&] { return hste::run_sizing_study(study); });
+    staging = io::write_sizing_study(study, sized, dir, log);
     write_json(dir / "summary.json", staging);
     print_staging(staging, o.quiet);
     if (staging.value("status", std::string("optimal")) != "optimal") status = 1;
@@ -119,8 +126,8 @@ int optimize(const OptimizeOptions& o) {
                      ? "method of multipliers (inner " + mission->options.minimiser + ")"
                      : mission->options.method);
     }
-    const opt::MissionNlpResult r = opt::solve_mission_nlp(
-        mission->nlp, mission->options, [&](const opt::MissionIterate& it) {
+    const trajopt::MissionNlpResult r = trajopt::solve_mission_nlp(
+        mission->nlp, mission->options, [&](const trajopt::MissionIterate& it) {
           if (!o.quiet) fmt::print("{}\n", io::progress_line(*mission, it));
         });
     const nlohmann::json j = io::write_mission_optimisation(*mission, r, dir);

@@ -16,10 +16,10 @@
 #include "simspace/core/constants.hpp"
 #include "simspace/io/mission_loader.hpp"
 #include "simspace/io/mission_problem.hpp"
-#include "simspace/opt/mission_nlp.hpp"
 #include "simspace/sim/flight_model.hpp"
 #include "simspace/sim/run.hpp"
 #include "simspace/sim/trajectory.hpp"
+#include "simspace/trajopt/mission_nlp.hpp"
 #include "simspace_testing.hpp"
 
 namespace simspace::testing {
@@ -44,7 +44,7 @@ double phase_end_s(const sim::RunResult& run, const std::string& phase) {
 
 TEST(OptimizeStrapOn, MaximumPayloadToOrbitalElementsWithTwoBurnsAndJettisonedBoosters) {
   const auto p = load_optimize_problem("delta2_max_payload.yaml");
-  const opt::MissionNlpResult r = opt::solve_mission_nlp(p->nlp, p->options);
+  const trajopt::MissionNlpResult r = trajopt::solve_mission_nlp(p->nlp, p->options);
   ASSERT_TRUE(r.converged) << r.message;
 
   // The problem's own tolerances (delta2_max_payload.yaml).

@@ -15,10 +15,10 @@
 #include "simspace/io/config_loader.hpp"
 #include "simspace/io/mission_loader.hpp"
 #include "simspace/io/mission_problem.hpp"
-#include "simspace/opt/mission_nlp.hpp"
 #include "simspace/sim/flight_model.hpp"
 #include "simspace/sim/run.hpp"
 #include "simspace/sim/trajectory.hpp"
+#include "simspace/trajopt/mission_nlp.hpp"
 #include "simspace_testing.hpp"
 
 namespace simspace::testing {
@@ -29,14 +29,14 @@ constexpr double k_deg = std::numbers::pi / 180.0;
 
 struct FlatEarth {
   std::shared_ptr<io::MissionProblem> problem;
-  opt::MissionNlpResult result;
+  trajopt::MissionNlpResult result;
 };
 
 FlatEarth solve_flat_earth(const std::string& name, const std::string& method = "") {
   FlatEarth f{load_optimize_problem(name), {}};
-  opt::MissionNlpOptions o = f.problem->options;
+  trajopt::MissionNlpOptions o = f.problem->options;
   if (!method.empty()) o.method = method;
-  f.result = opt::solve_mission_nlp(f.problem->nlp, o);
+  f.result = trajopt::solve_mission_nlp(f.problem->nlp, o);
   return f;
 }
 
@@ -118,7 +118,7 @@ TEST(OptimizeFlatEarth, FreePitchProgrammeConvergesToTheLinearTangentLaw) {
 
 TEST(OptimizeSlv3, MaximumPayloadTo400KmUnderTheDynamicPressureLimit) {
   const auto p = load_optimize_problem("slv3_max_payload.yaml");
-  const opt::MissionNlpResult r = opt::solve_mission_nlp(p->nlp, p->options);
+  const trajopt::MissionNlpResult r = trajopt::solve_mission_nlp(p->nlp, p->options);
   ASSERT_TRUE(r.converged) << r.message;
   // The problem's own tolerances: a within 0.2 km, e <= 3e-4 (+1e-5), q <= 100 kPa (+0.2).
   EXPECT_NEAR(final_value(r.run, "orbit_a"), 6778.137e3, 200.0);
@@ -179,12 +179,12 @@ TEST(OptimizeSlv3, MaximumPayloadTo400KmUnderTheDynamicPressureLimit) {
 // inner minimiser, from the same start, against SLSQP.
 TEST(OptimizeSlv3, MethodOfMultipliersReachesTheSlsqpOptimum) {
   const auto p = load_optimize_problem("slv3_max_payload.yaml");
-  opt::MissionNlpOptions slsqp = p->options;
+  trajopt::MissionNlpOptions slsqp = p->options;
   slsqp.method = "nlopt:LD_SLSQP";
-  opt::MissionNlpOptions mom = p->options;
+  trajopt::MissionNlpOptions mom = p->options;
   mom.method = "multipliers";
-  const opt::MissionNlpResult s = opt::solve_mission_nlp(p->nlp, slsqp);
-  const opt::MissionNlpResult m = opt::solve_mission_nlp(p->nlp, mom);
+  const trajopt::MissionNlpResult s = trajopt::solve_mission_nlp(p->nlp, slsqp);
+  const trajopt::MissionNlpResult m = trajopt::solve_mission_nlp(p->nlp, mom);
   ASSERT_TRUE(s.converged) << s.message;
   // Converged includes a KKT residual below 1e-5: a stall (the 30.2 kg end point of the
   // earlier inner scheme, residual ~3e-3) is reported as not converged.

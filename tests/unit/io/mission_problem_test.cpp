@@ -66,7 +66,7 @@ TEST(MissionProblem, ReadsVariablesObjectiveAndConstraintsInSi) {
   EXPECT_DOUBLE_EQ(p->nlp.variables[1].initial, 0.0195);
   EXPECT_DOUBLE_EQ(p->nlp.objective.scale, 1000.0);
   ASSERT_EQ(p->nlp.terminal.size(), 2u);
-  EXPECT_EQ(p->nlp.terminal[0].value.at.kind, opt::RunInstant::Kind::phase_end);
+  EXPECT_EQ(p->nlp.terminal[0].value.at.kind, trajopt::RunInstant::Kind::phase_end);
   EXPECT_DOUBLE_EQ(p->nlp.terminal[0].target, 100e3);  // altitude column in m
   EXPECT_DOUBLE_EQ(p->nlp.terminal[0].scale, 1000.0);  // default: 1000 tolerances
   EXPECT_DOUBLE_EQ(p->nlp.terminal[1].target, -0.5 * constants::k_deg);  // gamma in rad
@@ -74,7 +74,7 @@ TEST(MissionProblem, ReadsVariablesObjectiveAndConstraintsInSi) {
   ASSERT_EQ(p->nlp.path.size(), 1u);
   EXPECT_DOUBLE_EQ(p->nlp.path[0].limit, 6.0);
   // One evaluation flies the mission with the values written into its keys.
-  const opt::MissionEvaluation e = opt::evaluate_mission(p->nlp, {2.75, 0.0195});
+  const trajopt::MissionEvaluation e = trajopt::evaluate_mission(p->nlp, {2.75, 0.0195});
   EXPECT_EQ(e.stop, sim::StopReason::completed);
   EXPECT_GT(e.objective, 5000.0);
 }

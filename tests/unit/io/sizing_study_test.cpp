@@ -8,7 +8,9 @@
 #include <string>
 
 #include "simspace/core/error.hpp"
+#include "simspace/hste/sizing_study.hpp"
 #include "simspace/io/config_loader.hpp"
+#include "simspace/io/loader_support.hpp"
 
 namespace simspace::io {
 namespace {
@@ -68,10 +70,20 @@ int line_count(const fs::path& file) {
   return n;
 }
 
+/// Reads the study of a `staging:` section, runs it as `simspace optimize` does (the solvers'
+/// errors at the section) and writes its outputs.
+nlohmann::json read_run_write(const ConfigNode& section, int level, const fs::path& dir,
+                              std::ostream& log) {
+  const hste::SizingStudy study = read_sizing_study(section, level);
+  const hste::SizingStudyResult result =
+      located(section, [&] { return hste::run_sizing_study(study); });
+  return write_sizing_study(study, result, dir, log);
+}
+
 /// Runs the study on `yaml` and checks that every key was read.
 nlohmann::json run(const std::string& yaml, int level, const fs::path& dir, std::ostream& log) {
   const ConfigNode root = parse_config(yaml, k_file);
-  nlohmann::json j = run_sizing_study(root.at("staging"), level, dir, log);
+  nlohmann::json j = read_run_write(root.at("staging"), level, dir, log);
   root.require_all_used();
   return j;
 }
@@ -155,7 +167,7 @@ TEST(SizingStudy, BadInputNamesFileLineAndKey) {
     yaml += "  margin: 3 kg\n";
     const ConfigNode root = parse_config(yaml, k_file);
     std::ostringstream log;
-    run_sizing_study(root.at("staging"), 1, fresh_dir("unknown"), log);
+    read_run_write(root.at("staging"), 1, fresh_dir("unknown"), log);
     try {
       root.require_all_used();
       ADD_FAILURE() << "unknown key accepted";
@@ -182,6 +194,8 @@ TEST(SizingStudy, BadInputNamesFileLineAndKey) {
   {
     const InputError e = error_of(k_two_stage, 2);  // level 2 needs a trajectory
     EXPECT_NE(std::string(e.what()).find("trajectory"), std::string::npos);
+    EXPECT_EQ(e.where().file, k_file);  // at the staging section
+    EXPECT_EQ(e.where().line, 1);
   }
 }
 

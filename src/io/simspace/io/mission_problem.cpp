@@ -15,6 +15,7 @@
 #include "simspace/io/loader_support.hpp"
 #include "simspace/io/mission_loader.hpp"
 #include "simspace/io/run_outputs.hpp"
+#include "simspace/nlp/path_constraint.hpp"
 #include "simspace/sim/flight_model.hpp"
 #include "simspace/sim/run.hpp"
 #include "simspace/sim/trajectory.hpp"
@@ -65,7 +66,7 @@ double written(std::string_view column, double value_si) {
 /// The objective's value as the outputs show it: a trajectory column in its written unit, a
 /// design variable as given (SI).
 double written_objective(const MissionProblem& p, double value) {
-  const opt::MissionObjective& o = p.nlp.objective;
+  const trajopt::MissionObjective& o = p.nlp.objective;
   return o.design_variable >= 0 ? value : written(o.value.column, value);
 }
 
@@ -115,9 +116,9 @@ LooseQuantity loose_quantity(const ConfigNode& node) {
 
 /// Reads one design variable; `tree` is the mission tree (the key's current value is the
 /// default initial value).
-std::pair<opt::DesignVariable, MissionKeyVariable> read_variable(const ConfigNode& node,
+std::pair<trajopt::DesignVariable, MissionKeyVariable> read_variable(const ConfigNode& node,
                                                                  ConfigNode& tree) {
-  opt::DesignVariable v;
+  trajopt::DesignVariable v;
   MissionKeyVariable k;
   v.name = node.at("name", "the variable's name").as_string();
   k.key = node.at("key", "a key path of the mission, e.g. vehicle.payload.mass").as_string();
@@ -174,30 +175,30 @@ std::pair<opt::DesignVariable, MissionKeyVariable> read_variable(const ConfigNod
   return {v, k};
 }
 
-opt::RunInstant read_instant(const ConfigNode& node) {
-  opt::RunInstant at;
+trajopt::RunInstant read_instant(const ConfigNode& node) {
+  trajopt::RunInstant at;
   const std::string text = node.as_string();
   if (text == "start") {
-    at.kind = opt::RunInstant::Kind::start;
+    at.kind = trajopt::RunInstant::Kind::start;
   } else if (text == "end") {
-    at.kind = opt::RunInstant::Kind::end;
+    at.kind = trajopt::RunInstant::Kind::end;
   } else {
-    at.kind = opt::RunInstant::Kind::phase_end;
+    at.kind = trajopt::RunInstant::Kind::phase_end;
     at.phase = text;
   }
   return at;
 }
 
-int variable_index(const std::vector<opt::DesignVariable>& vars, std::string_view name) {
+int variable_index(const std::vector<trajopt::DesignVariable>& vars, std::string_view name) {
   for (std::size_t i = 0; i < vars.size(); ++i) {
     if (vars[i].name == name) return static_cast<int>(i);
   }
   return -1;
 }
 
-void check_phase(const opt::RunInstant& at, const std::set<std::string>& phases,
+void check_phase(const trajopt::RunInstant& at, const std::set<std::string>& phases,
                  const ConfigNode& where) {
-  if (at.kind == opt::RunInstant::Kind::phase_end && phases.count(at.phase) == 0) {
+  if (at.kind == trajopt::RunInstant::Kind::phase_end && phases.count(at.phase) == 0) {
     std::string list;
     for (const std::string& p : phases) list += (list.empty() ? "" : ", ") + p;
     throw InputError(where.where(), "expected start, end or a phase name (" + list + "), got '" +
@@ -205,9 +206,9 @@ void check_phase(const opt::RunInstant& at, const std::set<std::string>& phases,
   }
 }
 
-opt::MissionObjective read_objective(const ConfigNode& node, const MissionProblem& p,
+trajopt::MissionObjective read_objective(const ConfigNode& node, const MissionProblem& p,
                                      const std::set<std::string>& phases) {
-  opt::MissionObjective o;
+  trajopt::MissionObjective o;
   const ConfigNode* max = node.find("maximise");
   const ConfigNode* min = node.find("minimise");
   if ((max == nullptr) == (min == nullptr)) {
@@ -219,8 +220,8 @@ opt::MissionObjective read_objective(const ConfigNode& node, const MissionProble
   const std::string name = what.as_string();
   o.design_variable = variable_index(p.nlp.variables, name);
   if (o.design_variable >= 0) {
-    const opt::DesignVariable& v = p.nlp.variables[static_cast<std::size_t>(o.design_variable)];
-    o.scale = opt::default_scale(v);
+    const trajopt::DesignVariable& v = p.nlp.variables[static_cast<std::size_t>(o.design_variable)];
+    o.scale = trajopt::default_scale(v);
     if (const ConfigNode* s = node.find("scale")) {
       o.scale = s->quantity(p.keys[static_cast<std::size_t>(o.design_variable)].dim);
     }
@@ -255,9 +256,9 @@ void read_constraint(const ConfigNode& node, std::size_t index, MissionProblem& 
     throw InputError(node.where(), "expected exactly one of equals:, min: or max:");
   }
   const ConfigNode& bound = eq != nullptr ? *eq : lo != nullptr ? *lo : *hi;
-  const opt::ConstraintSense sense = eq != nullptr   ? opt::ConstraintSense::equal
-                                     : lo != nullptr ? opt::ConstraintSense::at_least
-                                                     : opt::ConstraintSense::at_most;
+  const trajopt::ConstraintSense sense = eq != nullptr   ? trajopt::ConstraintSense::equal
+                                     : lo != nullptr ? trajopt::ConstraintSense::at_least
+                                                     : trajopt::ConstraintSense::at_most;
   const double target = column_quantity(bound, column);
   const double tolerance =
       column_quantity(node.at("tolerance", "the acceptable miss, in the column's dimension"),
@@ -276,7 +277,7 @@ void read_constraint(const ConfigNode& node, std::size_t index, MissionProblem& 
       throw InputError(node.at("phases").where(),
                        "phases: belongs to path constraints (without at:)");
     }
-    opt::TerminalConstraint c;
+    trajopt::TerminalConstraint c;
     c.label = label;
     c.value.column = column;
     c.value.at = read_instant(*at);
@@ -288,11 +289,11 @@ void read_constraint(const ConfigNode& node, std::size_t index, MissionProblem& 
     p.nlp.terminal.push_back(c);
     return;
   }
-  if (sense == opt::ConstraintSense::equal) {
+  if (sense == trajopt::ConstraintSense::equal) {
     throw InputError(node.where(), "an equality needs at: (start, end or a phase name); "
                                    "without at: a constraint holds along the path (min or max)");
   }
-  opt::PathConstraint c;
+  trajopt::PathConstraint c;
   c.label = label;
   c.column = column;
   c.sense = sense;
@@ -316,12 +317,12 @@ void read_constraint(const ConfigNode& node, std::size_t index, MissionProblem& 
     // Defaults for xi scaled to order one: samples within ~10 % of the limit weigh most,
     // violations at most exp(10) more; A = 0.1/s makes the integral of order one for a
     // limit approached for ~10 s.
-    c.constants = opt::PathConstraintConstants{0.1, 10.0, 1.0, -1.0};
+    c.constants = nlp::PathConstraintConstants{0.1, 10.0, 1.0, -1.0};
   }
   p.nlp.path.push_back(c);
 }
 
-void read_solver(const ConfigNode* node, opt::MissionNlpOptions& o) {
+void read_solver(const ConfigNode* node, trajopt::MissionNlpOptions& o) {
   if (node == nullptr) return;
   o.method = node->get_or("method", o.method.c_str());
   o.minimiser = node->get_or("minimiser", o.minimiser.c_str());
@@ -417,7 +418,7 @@ std::shared_ptr<MissionProblem> load_mission_problem(const ConfigNode& root,
   // The phases of the mission, for `at:` and `phases:` (built once with the initial values:
   // this also checks that every design key is one the mission reads).
   std::vector<double> initial;
-  for (const opt::DesignVariable& v : p->nlp.variables) initial.push_back(v.initial);
+  for (const trajopt::DesignVariable& v : p->nlp.variables) initial.push_back(v.initial);
   const std::shared_ptr<sim::MissionConfig> mission = build_with_values(*p, initial);
   std::set<std::string> phases;
   for (const auto& phase : mission->phases) phases.insert(phase.name);
@@ -438,7 +439,7 @@ std::shared_ptr<MissionProblem> load_mission_problem(const ConfigNode& root,
     const sim::FlightModel model(parameters->apply(values));
     return sim::run_mission(model);
   };
-  opt::validate(p->nlp);
+  trajopt::validate(p->nlp);
   return p;
 }
 
@@ -459,8 +460,8 @@ std::string optimised_mission_text(const MissionProblem& p, const std::vector<do
   return out.str();
 }
 
-std::string progress_line(const MissionProblem& p, const opt::MissionIterate& it) {
-  const opt::MissionObjective& o = p.nlp.objective;
+std::string progress_line(const MissionProblem& p, const trajopt::MissionIterate& it) {
+  const trajopt::MissionObjective& o = p.nlp.objective;
   const std::string name =
       o.design_variable >= 0 ? p.nlp.variables[static_cast<std::size_t>(o.design_variable)].name
                              : o.value.column;
@@ -478,7 +479,7 @@ std::string progress_line(const MissionProblem& p, const opt::MissionIterate& it
 }
 
 nlohmann::json write_mission_optimisation(const MissionProblem& p,
-                                          const opt::MissionNlpResult& r, const fs::path& dir) {
+                                          const trajopt::MissionNlpResult& r, const fs::path& dir) {
   fs::create_directories(dir);
   {
     std::ofstream out(dir / "mission.yaml");
@@ -487,10 +488,10 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
   }
   // Column labels of constraints.
   std::vector<std::string> constraint_headers;
-  for (const opt::TerminalConstraint& c : p.nlp.terminal) {
+  for (const trajopt::TerminalConstraint& c : p.nlp.terminal) {
     constraint_headers.push_back(c.label + " [" + column_unit_text(c.value.column) + "]");
   }
-  for (const opt::PathConstraint& c : p.nlp.path) {
+  for (const trajopt::PathConstraint& c : p.nlp.path) {
     constraint_headers.push_back(c.label + "_functional [1]");
   }
   {
@@ -501,7 +502,7 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
     }
     for (const std::string& h : constraint_headers) out << "," << h;
     out << "\n";
-    for (const opt::MissionIterate& it : r.iterations) {
+    for (const trajopt::MissionIterate& it : r.iterations) {
       out << it.iteration << "," << it.simulations << ","
           << fmt::format("{:.12g}", written_objective(p, it.point.objective)) << ","
           << fmt::format("{:.6g}", it.point.max_violation);
@@ -537,7 +538,7 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
   j["max_violation_over_tolerance"] = r.best.max_violation;
   nlohmann::json vars = nlohmann::json::array();
   for (std::size_t i = 0; i < p.keys.size(); ++i) {
-    const opt::DesignVariable& v = p.nlp.variables[i];
+    const trajopt::DesignVariable& v = p.nlp.variables[i];
     const Dimension& d = p.keys[i].dim;
     vars.push_back({{"name", v.name},
                     {"key", p.keys[i].key},
@@ -548,7 +549,7 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
                     {"upper", to_display(v.upper, d)}});
   }
   j["design_variables"] = vars;
-  const opt::MissionObjective& o = p.nlp.objective;
+  const trajopt::MissionObjective& o = p.nlp.objective;
   j["objective"] = {
       {"sense", o.maximise ? "maximise" : "minimise"},
       {"name", o.design_variable >= 0 ? p.nlp.variables[static_cast<std::size_t>(o.design_variable)].name
@@ -558,28 +559,30 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
                                            : r.iterations.front().point.objective)},
       {"optimum", written_objective(p, r.best.objective)}};
   nlohmann::json cons = nlohmann::json::array();
-  const auto sense_text = [](opt::ConstraintSense s) {
-    return s == opt::ConstraintSense::equal ? "equals" : s == opt::ConstraintSense::at_least ? "min" : "max";
+  const auto sense_text = [](trajopt::ConstraintSense s) {
+    using trajopt::ConstraintSense;
+    return s == ConstraintSense::equal ? "equals" : s == ConstraintSense::at_least ? "min" : "max";
   };
   for (std::size_t k = 0; k < p.nlp.terminal.size(); ++k) {
-    const opt::TerminalConstraint& c = p.nlp.terminal[k];
+    const trajopt::TerminalConstraint& c = p.nlp.terminal[k];
     const double v = r.best.constraints.at(k);
-    const double miss = opt::terminal_violation(c, v);
+    const double miss = trajopt::terminal_violation(c, v);
     const std::string& col = c.value.column;
     cons.push_back({{"name", c.label}, {"variable", col}, {"unit", column_unit_text(col)},
                     {sense_text(c.sense), written(col, c.target)}, {"value", written(col, v)},
                     {"tolerance", written(col, c.tolerance)}, {"met", miss <= c.tolerance}});
   }
   for (std::size_t k = 0; k < p.nlp.path.size(); ++k) {
-    const opt::PathConstraint& c = p.nlp.path[k];
-    const double extreme = opt::path_extreme(r.run, c);
+    const trajopt::PathConstraint& c = p.nlp.path[k];
+    const double extreme = trajopt::path_extreme(r.run, c);
     const double excess =
-        c.sense == opt::ConstraintSense::at_most ? extreme - c.limit : c.limit - extreme;
-    cons.push_back({{"name", c.label}, {"variable", c.column}, {"unit", column_unit_text(c.column)},
-                    {"path", true}, {sense_text(c.sense), written(c.column, c.limit)},
-                    {"extreme", written(c.column, extreme)},
+        c.sense == trajopt::ConstraintSense::at_most ? extreme - c.limit : c.limit - extreme;
+    const std::string& col = c.column;
+    cons.push_back({{"name", c.label}, {"variable", col}, {"unit", column_unit_text(col)},
+                    {"path", true}, {sense_text(c.sense), written(col, c.limit)},
+                    {"extreme", written(col, extreme)},
                     {"functional", r.best.constraints.at(p.nlp.terminal.size() + k)},
-                    {"tolerance", written(c.column, c.tolerance)}, {"met", excess <= c.tolerance}});
+                    {"tolerance", written(col, c.tolerance)}, {"met", excess <= c.tolerance}});
   }
   j["constraints"] = cons;
   j["equality_multipliers"] = std::vector<double>(r.nlp.equality_multipliers.data(),

@@ -20,7 +20,7 @@
 #include "simspace/io/environment_loader.hpp"
 #include "simspace/io/mission_parameters.hpp"
 #include "simspace/io/quantity.hpp"
-#include "simspace/opt/mission_nlp.hpp"
+#include "simspace/trajopt/mission_nlp.hpp"
 #include "simspace/sim/mission.hpp"
 
 namespace simspace::io {
@@ -38,8 +38,8 @@ struct MissionProblem {
   std::filesystem::path mission_file;  ///< the mission the problem names
   ConfigNode mission_tree;             ///< the mission as the optimisation flies it (with `runs.set`)
   std::vector<MissionKeyVariable> keys;  ///< one per design variable
-  opt::MissionNlp nlp;
-  opt::MissionNlpOptions options;
+  trajopt::MissionNlp nlp;
+  trajopt::MissionNlpOptions options;
   int runs_dof = 0;  ///< the dof of the optimisation's runs (3 or 6; 0: as the mission says)
   /// Models every evaluation's build shares (filled by the first build, then only read).
   std::shared_ptr<SharedModels> shared = std::make_shared<SharedModels>();
@@ -76,10 +76,10 @@ std::string optimised_mission_text(const MissionProblem& problem,
 /// units), `summary.json` (returned too) and the optimum's `trajectory.csv` as flown by the
 /// optimisation's runs.
 nlohmann::json write_mission_optimisation(const MissionProblem& problem,
-                                          const opt::MissionNlpResult& result,
+                                          const trajopt::MissionNlpResult& result,
                                           const std::filesystem::path& dir);
 
 /// One progress line for an outer iteration.
-std::string progress_line(const MissionProblem& problem, const opt::MissionIterate& iterate);
+std::string progress_line(const MissionProblem& problem, const trajopt::MissionIterate& iterate);
 
 }  // namespace simspace::io

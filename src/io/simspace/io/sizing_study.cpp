@@ -12,11 +12,12 @@
 #include "simspace/core/constants.hpp"
 #include "simspace/core/error.hpp"
 #include "simspace/env/atmosphere.hpp"
+#include "simspace/hste/hste_sizing.hpp"
+#include "simspace/hste/sizing_study.hpp"
+#include "simspace/hste/staging_losses.hpp"
 #include "simspace/io/environment_loader.hpp"
 #include "simspace/io/loader_support.hpp"
-#include "simspace/opt/hste_sizing.hpp"
-#include "simspace/opt/staging.hpp"
-#include "simspace/opt/staging_losses.hpp"
+#include "simspace/staging/staging.hpp"
 
 namespace simspace::io {
 namespace {
@@ -26,12 +27,6 @@ using nlohmann::json;
 constexpr double k_g0 = constants::k_g0_m_s2;
 
 // ---- Reading ------------------------------------------------------------------------------
-
-/// One `stages[i]` entry: the analytic stage and its vacuum Isp.
-struct StageInput {
-  opt::StageSpec spec;
-  double isp_vac_s = 0.0;
-};
 
 double ratio_in_open_unit(const ConfigNode& parent, std::string_view key) {
   const ConfigNode& node = parent.at(key, "a structural ratio ms/(ms+mp) in (0, 1)");
@@ -43,54 +38,21 @@ double ratio_in_open_unit(const ConfigNode& parent, std::string_view key) {
   return v;
 }
 
-StageInput read_stage(const ConfigNode& node) {
+staging::StageSpec read_stage(const ConfigNode& node) {
   const bool has_c = node.has("exhaust_speed");
   const bool has_isp = node.has("isp");
   if (has_c == has_isp) {
     fail_at(node, "expected exactly one of 'exhaust_speed' (a speed) or 'isp' (a time)");
   }
-  StageInput s;
-  s.spec.exhaust_speed_m_s = has_c ? read_non_negative(node, "exhaust_speed", Dim::speed, false)
-                                   : k_g0 * read_non_negative(node, "isp", Dim::time, false);
-  s.isp_vac_s = s.spec.exhaust_speed_m_s / k_g0;
-  s.spec.structural_ratio = ratio_in_open_unit(node, "structural_ratio");
+  staging::StageSpec s;
+  s.exhaust_speed_m_s = has_c ? read_non_negative(node, "exhaust_speed", Dim::speed, false)
+                              : k_g0 * read_non_negative(node, "isp", Dim::time, false);
+  s.structural_ratio = ratio_in_open_unit(node, "structural_ratio");
   return s;
 }
 
-struct StagingInput {
-  std::string objective;
-  double payload_kg = 0.0;
-  double ideal_velocity_m_s = 0.0;
-  std::vector<StageInput> stages;
-  const ConfigNode* stages_node = nullptr;
-  const ConfigNode* objective_node = nullptr;
-
-  opt::StagingProblem problem() const {
-    opt::StagingProblem p{payload_kg, ideal_velocity_m_s, {}};
-    for (const StageInput& s : stages) p.stages.push_back(s.spec);
-    return p;
-  }
-};
-
-StagingInput read_staging(const ConfigNode& node) {
-  StagingInput in;
-  in.objective_node = node.find("objective");
-  in.objective = in.objective_node == nullptr
-                     ? "min_liftoff_mass"
-                     : in.objective_node->as_one_of({"min_liftoff_mass", "min_structure_mass"});
-  in.payload_kg = read_non_negative(node, "payload", Dim::mass, false);
-  in.ideal_velocity_m_s = read_non_negative(node, "ideal_velocity", Dim::speed, false);
-  in.stages_node = &node.at("stages", "a list of stages, bottom first");
-  if (!in.stages_node->is_sequence() || in.stages_node->size() == 0) {
-    fail_at(*in.stages_node, "expected a non-empty list of stages, bottom first");
-  }
-  for (const ConfigNode& s : in.stages_node->items()) in.stages.push_back(read_stage(s));
-  return in;
-}
-
-/// How a trajectory stage gives its thrust; converted to thrust-to-weight on the analytic
-/// vehicle (thrust / (g0 m0_i), mass_flow: g0 Isp_vac mdot / (g0 m0_i)).
-double read_thrust_to_weight(const ConfigNode& node, double isp_vac_s, double m0_kg) {
+/// A trajectory stage's thrust, as given: thrust-to-weight, vacuum thrust or mass flow.
+hste::StudyThrust read_thrust(const ConfigNode& node) {
   const int given =
       int{node.has("thrust_to_weight")} + int{node.has("thrust")} + int{node.has("mass_flow")};
   if (given != 1) {
@@ -98,58 +60,54 @@ double read_thrust_to_weight(const ConfigNode& node, double isp_vac_s, double m0
             "expected exactly one of 'thrust_to_weight', 'thrust' (vacuum, at ignition) "
             "or 'mass_flow'");
   }
+  using Kind = hste::StudyThrust::Kind;
   if (node.has("thrust_to_weight")) {
-    return read_non_negative(node, "thrust_to_weight", Dim::dimensionless, false);
+    return {Kind::thrust_to_weight,
+            read_non_negative(node, "thrust_to_weight", Dim::dimensionless, false)};
   }
-  const double thrust_n =
-      node.has("thrust")
-          ? read_non_negative(node, "thrust", Dim::force, false)
-          : k_g0 * isp_vac_s * read_non_negative(node, "mass_flow", Dim::mass_flow, false);
-  return thrust_n / (k_g0 * m0_kg);
+  if (node.has("thrust")) {
+    return {Kind::thrust, read_non_negative(node, "thrust", Dim::force, false)};
+  }
+  return {Kind::mass_flow, read_non_negative(node, "mass_flow", Dim::mass_flow, false)};
 }
 
-struct TrajectoryInput {
-  opt::SizingProblem problem;
-  std::shared_ptr<const env::Atmosphere> atmosphere;  ///< nullptr: vacuum
-  opt::LossIterationOptions level2;
-};
-
-TrajectoryInput read_trajectory(const ConfigNode& node, const StagingInput& st,
-                                const opt::StagingResult& analytic) {
-  TrajectoryInput out;
-  opt::SizingProblem& p = out.problem;
-  p.payload_kg = st.payload_kg;
-  const ConfigNode& stages = node.at("stages", "one HSTE entry per stage, bottom first");
-  if (!stages.is_sequence() || stages.size() != st.stages.size()) {
-    fail_at(stages, fmt::format("expected a list of {} entries, one per stage of staging.stages",
-                                st.stages.size()));
-  }
-  if (st.stages.size() < 2) fail_at(stages, "the HSTE needs at least two stages");
-  for (std::size_t i = 0; i < st.stages.size(); ++i) {
-    const ConfigNode& s = stages.element(i);
-    opt::SizingStage out_s;
-    out_s.isp_vac_s = st.stages[i].isp_vac_s;
-    out_s.isp_sl_s = read_non_negative_or(s, "isp_sea_level", Dim::time, out_s.isp_vac_s, false);
-    if (out_s.isp_sl_s > out_s.isp_vac_s) {
+hste::StudyStage read_trajectory_stage(const ConfigNode& s, const staging::StageSpec& spec) {
+  hste::StudyStage out;
+  if (s.has("isp_sea_level")) {
+    out.isp_sl_s = read_non_negative(s, "isp_sea_level", Dim::time, false);
+    if (*out.isp_sl_s > spec.exhaust_speed_m_s / k_g0) {
       fail_at(s.at("isp_sea_level"), "expected a sea-level Isp <= the vacuum Isp of the stage");
     }
-    out_s.structural_ratio = st.stages[i].spec.structural_ratio;
-    out_s.thrust_to_weight =
-        read_thrust_to_weight(s, out_s.isp_vac_s, analytic.stages[i].initial_mass_kg);
-    out_s.reference_area_m2 = read_non_negative_or(s, "reference_area", Dim::area, 0.0);
-    out_s.drag_coefficient = read_non_negative_or(s, "drag_coefficient", Dim::dimensionless, 0.0);
-    p.stages.push_back(out_s);
+  }
+  out.thrust = read_thrust(s);
+  out.reference_area_m2 = read_non_negative_or(s, "reference_area", Dim::area, 0.0);
+  out.drag_coefficient = read_non_negative_or(s, "drag_coefficient", Dim::dimensionless, 0.0);
+  return out;
+}
+
+hste::StudyTrajectory read_trajectory(const ConfigNode& node,
+                                      const std::vector<staging::StageSpec>& staging_stages) {
+  hste::StudyTrajectory out;
+  const ConfigNode& stages = node.at("stages", "one HSTE entry per stage, bottom first");
+  if (!stages.is_sequence() || stages.size() != staging_stages.size()) {
+    fail_at(stages, fmt::format("expected a list of {} entries, one per stage of staging.stages",
+                                staging_stages.size()));
+  }
+  if (staging_stages.size() < 2) fail_at(stages, "the HSTE needs at least two stages");
+  for (std::size_t i = 0; i < staging_stages.size(); ++i) {
+    out.stages.push_back(read_trajectory_stage(stages.element(i), staging_stages[i]));
   }
   out.atmosphere = read_atmosphere(node.find("atmosphere"));  // as in mission files
   if (const ConfigNode* e = node.find("earth")) {
-    p.earth.radius_m = read_non_negative_or(*e, "radius", Dim::length, p.earth.radius_m, false);
-    p.earth.g0_m_s2 = read_non_negative_or(*e, "g0", Dim::acceleration, p.earth.g0_m_s2, false);
-    p.earth.omega_rad_s = e->quantity_or("rotation_rate", Dim::angular_rate, p.earth.omega_rad_s);
-    p.earth.flat = e->get_or<bool>("flat", false);
-    p.earth.uniform_gravity = e->get_or<bool>("uniform_gravity", false);
+    hste::HsteEarth& earth = out.earth;
+    earth.radius_m = read_non_negative_or(*e, "radius", Dim::length, earth.radius_m, false);
+    earth.g0_m_s2 = read_non_negative_or(*e, "g0", Dim::acceleration, earth.g0_m_s2, false);
+    earth.omega_rad_s = e->quantity_or("rotation_rate", Dim::angular_rate, earth.omega_rad_s);
+    earth.flat = e->get_or<bool>("flat", false);
+    earth.uniform_gravity = e->get_or<bool>("uniform_gravity", false);
   }
   if (const ConfigNode* f = node.find("profile")) {
-    opt::HsteProfile& pr = p.profile;
+    hste::HsteProfile& pr = out.profile;
     pr.vertical_rise_s = read_non_negative_or(*f, "vertical_rise", Dim::time, pr.vertical_rise_s);
     pr.pitch_over_s = read_non_negative_or(*f, "pitch_over", Dim::time, pr.pitch_over_s);
     pr.pitch_over_alpha_rad = read_non_negative_or(*f, "kick", Dim::angle, pr.pitch_over_alpha_rad);
@@ -158,20 +116,16 @@ TrajectoryInput read_trajectory(const ConfigNode& node, const StagingInput& st,
   }
   const ConfigNode& t =
       node.at("target", "the end conditions {altitude, speed, flight_path_angle}");
-  p.target.altitude_m = read_non_negative(t, "altitude", Dim::length);
-  const double r_m = p.earth.radius_m + p.target.altitude_m;
-  const double circular =
-      p.earth.flat ? std::sqrt(p.earth.g0_m_s2 * r_m)
-                   : std::sqrt(p.earth.g0_m_s2 * p.earth.radius_m * p.earth.radius_m / r_m);
-  p.target.speed_m_s = read_non_negative_or(t, "speed", Dim::speed, circular, false);
-  p.target.flight_path_rad = t.quantity_or("flight_path_angle", Dim::angle, 0.0);
-  p.initial_ideal_velocity_m_s = st.ideal_velocity_m_s;
+  out.altitude_m = read_non_negative(t, "altitude", Dim::length);
+  if (t.has("speed")) out.speed_m_s = read_non_negative(t, "speed", Dim::speed, false);
+  out.flight_path_rad = t.quantity_or("flight_path_angle", Dim::angle, 0.0);
   if (const ConfigNode* s = node.find("search")) {
-    p.initial_step_m_s = read_non_negative_or(*s, "initial_step", Dim::speed, 256.0, false);
-    p.min_step_m_s = read_non_negative_or(*s, "min_step", Dim::speed, 1.0, false);
-    p.max_evaluations = s->get_or<int>("max_evaluations", p.max_evaluations);
+    out.initial_step_m_s =
+        read_non_negative_or(*s, "initial_step", Dim::speed, out.initial_step_m_s, false);
+    out.min_step_m_s = read_non_negative_or(*s, "min_step", Dim::speed, out.min_step_m_s, false);
+    out.max_evaluations = s->get_or<int>("max_evaluations", out.max_evaluations);
   }
-  opt::LossIterationOptions& l2 = out.level2;
+  hste::LossIterationOptions& l2 = out.level2;
   if (const ConfigNode* s = node.find("level2")) {
     l2.max_iterations = s->get_or<int>("max_iterations", l2.max_iterations);
     l2.mass_tol_kg = read_non_negative_or(*s, "mass_tolerance", Dim::mass, l2.mass_tol_kg, false);
@@ -184,15 +138,15 @@ TrajectoryInput read_trajectory(const ConfigNode& node, const StagingInput& st,
 
 // ---- Writing ------------------------------------------------------------------------------
 
-std::string status_name(opt::StagingStatus s) {
+std::string status_name(staging::StagingStatus s) {
   switch (s) {
-    case opt::StagingStatus::optimal:
+    case staging::StagingStatus::optimal:
       return "optimal";
-    case opt::StagingStatus::infeasible_velocity:
+    case staging::StagingStatus::infeasible_velocity:
       return "infeasible_velocity";
-    case opt::StagingStatus::stage_not_useful:
+    case staging::StagingStatus::stage_not_useful:
       return "stage_not_useful";
-    case opt::StagingStatus::not_converged:
+    case staging::StagingStatus::not_converged:
       return "not_converged";
   }
   return "not_converged";
@@ -210,22 +164,22 @@ constexpr const char* k_losses_header =
     "drag_loss [m/s],steering_loss [m/s],n_loss [-],q_loss [kg/m^2],mu_bar [-],"
     "burnout_mass_flow [kg/s]";
 
-std::string sizing_row(std::size_t i, const opt::StageSizing& s) {
+std::string sizing_row(std::size_t i, const staging::StageSizing& s) {
   return fmt::format("{},{},{},{},{},{},{},{},{}", i + 1, num(s.delta_v_m_s), num(s.mass_ratio),
                      num(s.payload_fraction), num(s.payload_ratio), num(s.initial_mass_kg),
                      num(s.stage_mass_kg), num(s.propellant_kg), num(s.structure_kg));
 }
 
-json sizing_json(const opt::StageSizing& s) {
+json sizing_json(const staging::StageSizing& s) {
   return {{"delta_v_m_s", s.delta_v_m_s},           {"mass_ratio", s.mass_ratio},
           {"payload_fraction", s.payload_fraction}, {"payload_ratio", s.payload_ratio},
           {"initial_mass_kg", s.initial_mass_kg},   {"stage_mass_kg", s.stage_mass_kg},
           {"propellant_kg", s.propellant_kg},       {"structure_kg", s.structure_kg}};
 }
 
-json staging_json(const opt::StagingResult& r) {
+json staging_json(const staging::StagingResult& r) {
   json stages = json::array();
-  for (const opt::StageSizing& s : r.stages) stages.push_back(sizing_json(s));
+  for (const staging::StageSizing& s : r.stages) stages.push_back(sizing_json(s));
   return {{"status", status_name(r.status)},
           {"message", r.message},
           {"liftoff_mass_kg", r.liftoff_mass_kg},
@@ -244,14 +198,14 @@ std::ofstream open_output(const fs::path& dir, const char* name) {
   return out;
 }
 
-void write_level1_staging(const fs::path& dir, const opt::StagingResult& r) {
+void write_level1_staging(const fs::path& dir, const staging::StagingResult& r) {
   std::ofstream out = open_output(dir, "staging.csv");
   out << k_sizing_header << "\n";
   for (std::size_t i = 0; i < r.stages.size(); ++i) out << sizing_row(i, r.stages[i]) << "\n";
 }
 
-json trajectory_json(const opt::HsteNewtonResult& t) {
-  const opt::HsteState& f = t.flight.final;
+json trajectory_json(const hste::HsteNewtonResult& t) {
+  const hste::HsteState& f = t.flight.final;
   return {{"converged", t.converged},
           {"message", t.message},
           {"newton_iterations", t.iterations},
@@ -272,18 +226,21 @@ json files_json(const fs::path& dir, bool history) {
   return files;
 }
 
-/// The summary fields shared by every outcome.
-json summary(const std::string& status, const std::string& message, int level,
-             const StagingInput& in) {
-  return {{"status", status},
-          {"message", message},
-          {"level", level},
-          {"objective", in.objective},
-          {"payload_kg", in.payload_kg},
-          {"ideal_velocity_m_s", in.ideal_velocity_m_s}};
+const char* objective_name(hste::StudyObjective o) {
+  return o == hste::StudyObjective::min_structure_mass ? "min_structure_mass" : "min_liftoff_mass";
 }
 
-void put_totals(json& j, const opt::StagingResult& r) {
+/// The summary fields shared by every outcome.
+json summary(const std::string& status, const std::string& message, const hste::SizingStudy& s) {
+  return {{"status", status},
+          {"message", message},
+          {"level", s.level},
+          {"objective", objective_name(s.objective)},
+          {"payload_kg", s.staging.payload_kg},
+          {"ideal_velocity_m_s", s.staging.ideal_velocity_m_s}};
+}
+
+void put_totals(json& j, const staging::StagingResult& r) {
   j["liftoff_mass_kg"] = r.liftoff_mass_kg;
   j["growth_factor"] = r.growth_factor;
   j["structure_mass_kg"] = r.structure_mass_kg;
@@ -293,14 +250,14 @@ void put_totals(json& j, const opt::StagingResult& r) {
 
 // ---- Level 1 with a trajectory ------------------------------------------------------------
 
-json run_discrete_sizing(TrajectoryInput& tr, const fs::path& dir, std::ostream& log, json j) {
-  const opt::SizingResult s = opt::size_by_discrete_descent(tr.problem, tr.atmosphere.get());
+json write_discrete_sizing(const hste::SizingResult& s, const fs::path& dir, std::ostream& log,
+                           json j) {
   {
     std::ofstream out = open_output(dir, "sizing_history.csv");
     out << "iteration,ideal_velocity [m/s],liftoff_mass [kg],newton_converged,"
            "propellant_fraction [-],feasible\n";
     for (std::size_t k = 0; k < s.history.size(); ++k) {
-      const opt::SizingIteration& it = s.history[k];
+      const hste::SizingIteration& it = s.history[k];
       out << fmt::format("{},{},{},{},{},{}\n", k + 1, num(it.ideal_velocity_m_s),
                          num(it.liftoff_mass_kg), int{it.newton_converged},
                          num(it.propellant_fraction), int{it.feasible});
@@ -322,12 +279,12 @@ json run_discrete_sizing(TrajectoryInput& tr, const fs::path& dir, std::ostream&
 
 // ---- Level 2 ----------------------------------------------------------------------------------
 
-void write_level2(const fs::path& dir, const opt::LossIterationResult& r, std::size_t n) {
+void write_level2(const fs::path& dir, const hste::LossIterationResult& r, std::size_t n) {
   {
     std::ofstream out = open_output(dir, "staging.csv");
     out << k_sizing_header << k_losses_header << "\n";
     for (std::size_t i = 0; i < r.staging.stages.size(); ++i) {
-      const opt::LossStageSizing& s = r.staging.stages[i];
+      const hste::LossStageSizing& s = r.staging.stages[i];
       out << sizing_row(i, s.sizing)
           << fmt::format(",{},{},{},{},{},{},{},{},{},{},{}\n", num(s.ignition_s), num(s.burnout_s),
                          num(s.burn_time_eq56_s), num(s.velocity_gain_m_s), num(s.gravity_loss_m_s),
@@ -340,7 +297,7 @@ void write_level2(const fs::path& dir, const opt::LossIterationResult& r, std::s
   for (std::size_t j = 0; j < n; ++j) out << ",stage" << j + 1 << "_mass [kg]";
   out << ",propellant_fraction [-],tan_a [-],b [1/s],newton_converged,mass_change [kg],"
          "control_change [-]\n";
-  for (const opt::LossIteration& it : r.history) {
+  for (const hste::LossIteration& it : r.history) {
     out << it.iteration << "," << num(it.liftoff_mass_kg) << "," << num(it.payload_ratio);
     for (double m : it.stage_mass_kg) out << "," << num(m);
     out << fmt::format(",{},{},{},{},{},{}\n", num(it.controls.last_stage_propellant_fraction),
@@ -349,22 +306,20 @@ void write_level2(const fs::path& dir, const opt::LossIterationResult& r, std::s
   }
 }
 
-json run_level2(const StagingInput& in, TrajectoryInput& tr, const fs::path& dir, std::ostream& log,
-                json j) {
-  const opt::LossIterationResult r =
-      opt::size_with_losses(tr.problem, tr.atmosphere.get(), tr.level2);
-  for (const opt::LossIteration& it : r.history) {
+json write_losses(const hste::LossIterationResult& r, std::size_t stage_count, const fs::path& dir,
+                  std::ostream& log, json j) {
+  for (const hste::LossIteration& it : r.history) {
     log << fmt::format(
         "level 2 {:3d}: lift-off {:.3f} kg, P_n {:.7f}, mass change {:.3g} kg, control change "
         "{:.3g}\n",
         it.iteration, it.liftoff_mass_kg, it.controls.last_stage_propellant_fraction,
         it.mass_change_kg, it.control_change);
   }
-  write_level2(dir, r, in.stages.size());
-  const opt::LossStagingResult& s = r.staging;
+  write_level2(dir, r, stage_count);
+  const hste::LossStagingResult& s = r.staging;
   j["status"] = r.converged ? "optimal"
-                            : (s.status != opt::StagingStatus::optimal ? status_name(s.status)
-                                                                       : "not_converged");
+                            : (s.status != staging::StagingStatus::optimal ? status_name(s.status)
+                                                                           : "not_converged");
   j["message"] = r.message;
   j["liftoff_mass_kg"] = s.liftoff_mass_kg;
   j["growth_factor"] = s.growth_factor;
@@ -374,7 +329,7 @@ json run_level2(const StagingInput& in, TrajectoryInput& tr, const fs::path& dir
   j["total_velocity_m_s"] = s.total_velocity_m_s;
   j["multiplier_s_m"] = s.multiplier_s_m;
   json stages = json::array();
-  for (const opt::LossStageSizing& st : s.stages) {
+  for (const hste::LossStageSizing& st : s.stages) {
     json e = sizing_json(st.sizing);
     e["ignition_s"] = st.ignition_s;
     e["burnout_s"] = st.burnout_s;
@@ -400,48 +355,48 @@ json run_level2(const StagingInput& in, TrajectoryInput& tr, const fs::path& dir
 
 }  // namespace
 
-json run_sizing_study(const ConfigNode& node, int level, const fs::path& out_dir,
-                      std::ostream& log) {
-  if (level != 1 && level != 2) {
-    throw InputError(node.where(),
-                     fmt::format("expected optimisation level 1 or 2, got {}", level));
+hste::SizingStudy read_sizing_study(const ConfigNode& node, int level) {
+  hste::SizingStudy study;
+  study.level = level;
+  if (const ConfigNode* o = node.find("objective")) {
+    study.objective = o->as_one_of({"min_liftoff_mass", "min_structure_mass"}) == "min_liftoff_mass"
+                          ? hste::StudyObjective::min_liftoff_mass
+                          : hste::StudyObjective::min_structure_mass;
   }
-  const StagingInput in = read_staging(node);
-  const ConfigNode* trajectory = node.find("trajectory");
-  if (level == 2 && trajectory == nullptr) {
-    fail_at(node, "level 2 (staging with losses) needs a 'trajectory' section");
+  study.staging.payload_kg = read_non_negative(node, "payload", Dim::mass, false);
+  study.staging.ideal_velocity_m_s = read_non_negative(node, "ideal_velocity", Dim::speed, false);
+  const ConfigNode& stages = node.at("stages", "a list of stages, bottom first");
+  if (!stages.is_sequence() || stages.size() == 0) {
+    fail_at(stages, "expected a non-empty list of stages, bottom first");
   }
-  if (trajectory != nullptr && in.objective != "min_liftoff_mass") {
-    fail_at(in.objective_node != nullptr ? *in.objective_node : node,
-            "the trajectory sizing (level 1 with a trajectory, level 2) minimises the lift-off "
-            "mass: use objective min_liftoff_mass");
+  for (const ConfigNode& s : stages.items()) study.staging.stages.push_back(read_stage(s));
+  if (const ConfigNode* trajectory = node.find("trajectory")) {
+    study.trajectory = read_trajectory(*trajectory, study.staging.stages);
   }
-  const opt::StagingProblem problem = in.problem();
-  const opt::StagingResult analytic = located(*in.stages_node, [&] {
-    return in.objective == "min_structure_mass" ? opt::min_structure_mass_staging(problem)
-                                                : opt::min_liftoff_mass_staging(problem);
-  });
+  return study;
+}
+
+json write_sizing_study(const hste::SizingStudy& study, const hste::SizingStudyResult& result,
+                        const fs::path& out_dir, std::ostream& log) {
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw InputError("out_dir", "cannot create " + out_dir.string() + ": " + ec.message());
 
-  json j = summary(status_name(analytic.status), analytic.message, level, in);
+  const staging::StagingResult& analytic = result.analytic;
+  json j = summary(status_name(analytic.status), analytic.message, study);
   j["analytic"] = staging_json(analytic);
-  log << fmt::format("analytic staging ({}): {}, lift-off {:.3f} kg\n", in.objective,
-                     status_name(analytic.status), analytic.liftoff_mass_kg);
-  if (trajectory == nullptr || analytic.status != opt::StagingStatus::optimal) {
-    write_level1_staging(out_dir, analytic);
-    put_totals(j, analytic);
-    j["multiplier"] = analytic.multiplier;
-    j["files"] = files_json(out_dir, false);
-    if (trajectory != nullptr) trajectory->mark_used();  // not flown: nothing to size
-    return j;
+  log << fmt::format("analytic staging ({}): {}, lift-off {:.3f} kg\n",
+                     objective_name(study.objective), status_name(analytic.status),
+                     analytic.liftoff_mass_kg);
+  if (result.discrete) return write_discrete_sizing(*result.discrete, out_dir, log, j);
+  if (result.losses) {
+    return write_losses(*result.losses, study.staging.stages.size(), out_dir, log, j);
   }
-  TrajectoryInput tr = read_trajectory(*trajectory, in, analytic);
-  return located(*trajectory, [&] {
-    return level == 1 ? run_discrete_sizing(tr, out_dir, log, j)
-                      : run_level2(in, tr, out_dir, log, j);
-  });
+  write_level1_staging(out_dir, analytic);
+  put_totals(j, analytic);
+  j["multiplier"] = analytic.multiplier;
+  j["files"] = files_json(out_dir, false);
+  return j;
 }
 
 }  // namespace simspace::io

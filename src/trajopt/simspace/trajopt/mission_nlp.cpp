@@ -1,0 +1,427 @@
+#include "simspace/trajopt/mission_nlp.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <list>
+#include <set>
+#include <utility>
+
+#include "simspace/core/error.hpp"
+#include "simspace/nlp/nlopt_adapter.hpp"
+#include "simspace/nlp/unconstrained.hpp"
+#include "simspace/sim/trajectory.hpp"
+
+namespace simspace::trajopt {
+namespace {
+
+InputError problem_error(const std::string& field, const std::string& message) {
+  return InputError("problem." + field, message);
+}
+
+/// The trajectory row read for an instant: the event sample of a phase end, else the first
+/// or last row.
+const std::vector<double>& row_at(const sim::RunResult& run, const RunInstant& at) {
+  const auto& rows = run.trajectory.rows;
+  if (rows.empty()) {
+    throw NumericalError("the run produced no trajectory rows");
+  }
+  switch (at.kind) {
+    case RunInstant::Kind::start:
+      return rows.front();
+    case RunInstant::Kind::end:
+      return rows.back();
+    case RunInstant::Kind::phase_end:
+      for (const sim::EventRecord& e : run.events) {
+        if (e.phase == at.phase && e.ends_phase && !e.sample.empty()) {
+          return e.sample;
+        }
+      }
+      return rows.back();
+  }
+  return rows.back();
+}
+
+/// xi samples of a path constraint (scaled, >= 0 when satisfied), their times, and the
+/// largest excess over the limit [SI].
+struct PathSamples {
+  std::vector<double> t_s;
+  std::vector<double> xi;
+  double excess = -std::numeric_limits<double>::infinity();
+};
+
+PathSamples sample_path(const sim::RunResult& run, const PathConstraint& c) {
+  PathSamples s;
+  const std::size_t col = sim::column_index(c.column);
+  const std::size_t t_col = sim::column_index("t");
+  const auto& rows = run.trajectory.rows;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (!c.phases.empty()) {
+      const std::string& phase = run.trajectory.phase_names.at(run.trajectory.phase_of_row.at(i));
+      if (std::find(c.phases.begin(), c.phases.end(), phase) == c.phases.end()) {
+        continue;
+      }
+    }
+    const double t = rows[i][t_col];
+    if (!s.t_s.empty() && t <= s.t_s.back()) {
+      continue;  // an event row at the instant of a grid row
+    }
+    const double value = rows[i][col];
+    const double excess = c.sense == ConstraintSense::at_most ? value - c.limit : c.limit - value;
+    s.excess = std::max(s.excess, excess);
+    s.t_s.push_back(t);
+    s.xi.push_back(-excess / c.scale);
+  }
+  return s;
+}
+
+double design_value(const std::vector<double>& values, int index) {
+  return values.at(static_cast<std::size_t>(index));
+}
+
+/// The scaled constraint of a terminal constraint: (value - target) / scale for equal and
+/// at_least... expressed so that >= 0 is satisfied for inequalities.
+double scaled_terminal(const TerminalConstraint& c, double value) {
+  switch (c.sense) {
+    case ConstraintSense::equal:
+    case ConstraintSense::at_least:
+      return (value - c.target) / c.scale;
+    case ConstraintSense::at_most:
+      return (c.target - value) / c.scale;
+  }
+  return 0.0;
+}
+
+/// A run and everything read from it at one decision vector.
+struct Point {
+  MissionEvaluation eval;
+  double objective_scaled = 0.0;
+  VecX h;  ///< scaled equalities
+  VecX g;  ///< scaled inequalities (terminal then path)
+  sim::RunResult run;
+};
+
+/// Evaluates the problem, with a cache of the most recent points so that I(x), h(x) and g(x)
+/// at the same x cost one run, also when a solver asks for the objective's gradient and then
+/// for the constraints' Jacobians at the same difference points (NLopt does).
+class Evaluator {
+ public:
+  explicit Evaluator(const MissionNlp& problem)
+      : problem_(problem), capacity_(2 * problem.variables.size() + 3) {
+    for (const DesignVariable& v : problem.variables) {
+      scale_.push_back(v.scale > 0.0 ? v.scale : default_scale(v));
+    }
+    for (std::size_t k = 0; k < problem.terminal.size(); ++k) {
+      (problem.terminal[k].sense == ConstraintSense::equal ? equal_ : unequal_).push_back(k);
+    }
+  }
+
+  std::vector<double> to_si(const VecX& x) const {
+    std::vector<double> v(scale_.size());
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      v[i] = x[static_cast<Eigen::Index>(i)] * scale_[i];
+    }
+    return v;
+  }
+  VecX to_scaled(const std::vector<double>& v) const {
+    VecX x(static_cast<Eigen::Index>(v.size()));
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      x[static_cast<Eigen::Index>(i)] = v[i] / scale_[i];
+    }
+    return x;
+  }
+  const std::vector<double>& scales() const { return scale_; }
+  Eigen::Index equalities() const { return static_cast<Eigen::Index>(equal_.size()); }
+  Eigen::Index inequalities() const {
+    return static_cast<Eigen::Index>(unequal_.size() + problem_.path.size());
+  }
+
+  /// The evaluation at x, from the cache when x is one of the last 2n + 3 points (enough for
+  /// a central-difference gradient and its base point). The reference stays valid until
+  /// capacity further new points have been evaluated.
+  const Point& at(const VecX& x) {
+    for (auto it = cache_.begin(); it != cache_.end(); ++it) {
+      if (it->first.size() == x.size() && it->first == x) {
+        cache_.splice(cache_.begin(), cache_, it);  // most recent first; references stay valid
+        return cache_.front().second;
+      }
+    }
+    Point p = compute(to_si(x));
+    if (cache_.size() >= capacity_) {
+      cache_.pop_back();
+    }
+    cache_.emplace_front(x, std::move(p));
+    return cache_.front().second;
+  }
+
+  Point compute(const std::vector<double>& values) {
+    Point p;
+    p.run = problem_.simulate(values);
+    ++simulations_;
+    p.eval.simulation = simulations_;
+    p.eval.values_si = values;
+    p.eval.stop = p.run.reason;
+    const MissionObjective& o = problem_.objective;
+    p.eval.objective = o.design_variable >= 0 ? design_value(values, o.design_variable)
+                                              : read_run_value(p.run, o.value);
+    p.objective_scaled = (o.maximise ? -p.eval.objective : p.eval.objective) / o.scale;
+
+    p.h.resize(equalities());
+    p.g.resize(inequalities());
+    double worst = 0.0;
+    std::vector<double> terminal_values(problem_.terminal.size());
+    for (std::size_t k = 0; k < problem_.terminal.size(); ++k) {
+      const TerminalConstraint& c = problem_.terminal[k];
+      const double v = c.design_variable >= 0 ? design_value(values, c.design_variable)
+                                              : read_run_value(p.run, c.value);
+      terminal_values[k] = v;
+      worst = std::max(worst, terminal_violation(c, v) / std::max(c.tolerance, 1e-300));
+      p.eval.constraints.push_back(v);
+    }
+    for (std::size_t i = 0; i < equal_.size(); ++i) {
+      const std::size_t k = equal_[i];
+      p.h[static_cast<Eigen::Index>(i)] = scaled_terminal(problem_.terminal[k], terminal_values[k]);
+    }
+    for (std::size_t i = 0; i < unequal_.size(); ++i) {
+      const std::size_t k = unequal_[i];
+      p.g[static_cast<Eigen::Index>(i)] = scaled_terminal(problem_.terminal[k], terminal_values[k]);
+    }
+    for (std::size_t k = 0; k < problem_.path.size(); ++k) {
+      const PathConstraint& c = problem_.path[k];
+      const PathSamples s = sample_path(p.run, c);
+      double t_s_value = 0.0;
+      if (s.t_s.size() >= 2) {
+        t_s_value = nlp::path_constraint_functional(s.t_s, s.xi, c.constants);
+      } else if (s.t_s.size() == 1) {
+        t_s_value = s.xi.front();
+      }
+      p.g[static_cast<Eigen::Index>(unequal_.size() + k)] = t_s_value;
+      p.eval.constraints.push_back(t_s_value);
+      if (!s.t_s.empty()) {
+        worst = std::max(worst, std::max(0.0, s.excess) / std::max(c.tolerance, 1e-300));
+      }
+    }
+    p.eval.max_violation = worst;
+    return p;
+  }
+
+  int simulations() const { return simulations_; }
+
+ private:
+  const MissionNlp& problem_;
+  std::vector<double> scale_;
+  std::vector<std::size_t> equal_;
+  std::vector<std::size_t> unequal_;
+  std::size_t capacity_;
+  std::list<std::pair<VecX, Point>> cache_;  ///< most recently used first
+  int simulations_ = 0;
+};
+
+}  // namespace
+
+double default_scale(const DesignVariable& v) {
+  if (std::isfinite(v.lower) && std::isfinite(v.upper) && v.upper > v.lower) {
+    return v.upper - v.lower;
+  }
+  return std::max(std::abs(v.initial), 1.0);
+}
+
+void validate(const MissionNlp& p) {
+  if (p.variables.empty()) {
+    throw problem_error("design_variables", "expected at least one design variable");
+  }
+  if (!p.simulate) {
+    throw problem_error("simulate", "no simulation given");
+  }
+  std::set<std::string> names;
+  for (const DesignVariable& v : p.variables) {
+    const std::string key = "design_variables." + v.name;
+    if (!names.insert(v.name).second) {
+      throw problem_error(key, "duplicate design variable name");
+    }
+    if (!(v.lower <= v.upper)) {
+      throw problem_error(key, fmt::format("lower bound {} exceeds upper bound {}", v.lower, v.upper));
+    }
+    if (!(v.initial >= v.lower && v.initial <= v.upper)) {
+      throw problem_error(key, fmt::format("initial value {} outside the bounds [{}, {}]",
+                                           v.initial, v.lower, v.upper));
+    }
+    if (!(v.scale >= 0.0) || !std::isfinite(v.scale)) {
+      throw problem_error(key + ".scale", "expected a finite scale > 0");
+    }
+  }
+  const auto check_index = [&](int index, const std::string& key) {
+    if (index >= static_cast<int>(p.variables.size())) {
+      throw problem_error(key, "design variable index out of range");
+    }
+  };
+  const auto check_value = [&](const RunValue& v, int dv, const std::string& key) {
+    check_index(dv, key);
+    if (dv < 0) {
+      (void)sim::column_index(v.column);
+      if (v.at.kind == RunInstant::Kind::phase_end && v.at.phase.empty()) {
+        throw problem_error(key + ".at", "expected a phase name");
+      }
+    }
+  };
+  check_value(p.objective.value, p.objective.design_variable, "objective");
+  if (!(p.objective.scale > 0.0)) {
+    throw problem_error("objective.scale", "expected a scale > 0");
+  }
+  for (const TerminalConstraint& c : p.terminal) {
+    const std::string key = "constraints." + c.label;
+    check_value(c.value, c.design_variable, key);
+    if (!(c.scale > 0.0) || !(c.tolerance > 0.0)) {
+      throw problem_error(key, "expected scale > 0 and tolerance > 0");
+    }
+  }
+  for (const PathConstraint& c : p.path) {
+    const std::string key = "constraints." + c.label;
+    (void)sim::column_index(c.column);
+    if (c.sense == ConstraintSense::equal) {
+      throw problem_error(key, "a path constraint is a limit (max or min), not an equality");
+    }
+    if (!(c.scale > 0.0) || !(c.tolerance > 0.0)) {
+      throw problem_error(key, "expected scale > 0 and tolerance > 0");
+    }
+  }
+}
+
+double terminal_violation(const TerminalConstraint& c, double value) {
+  switch (c.sense) {
+    case ConstraintSense::equal:
+      return std::abs(value - c.target);
+    case ConstraintSense::at_least:
+      return std::max(0.0, c.target - value);
+    case ConstraintSense::at_most:
+      return std::max(0.0, value - c.target);
+  }
+  return 0.0;
+}
+
+double path_extreme(const sim::RunResult& run, const PathConstraint& c) {
+  const double excess = sample_path(run, c).excess;  // -inf when no row applies
+  return c.sense == ConstraintSense::at_most ? c.limit + excess : c.limit - excess;
+}
+
+double read_run_value(const sim::RunResult& run, const RunValue& value) {
+  return row_at(run, value.at)[sim::column_index(value.column)];
+}
+
+MissionEvaluation evaluate_mission(const MissionNlp& problem,
+                                   const std::vector<double>& values_si) {
+  validate(problem);
+  Evaluator e(problem);
+  return e.compute(values_si).eval;
+}
+
+MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOptions& options,
+                                   const MissionProgress& progress) {
+  validate(problem);
+  const auto t0 = std::chrono::steady_clock::now();
+  Evaluator ev(problem);
+
+  nlp::NlpProblem nlp;
+  nlp.n = static_cast<int>(problem.variables.size());
+  std::vector<double> initial;
+  std::vector<double> lower;
+  std::vector<double> upper;
+  for (const DesignVariable& v : problem.variables) {
+    initial.push_back(v.initial);
+    lower.push_back(v.lower);
+    upper.push_back(v.upper);
+  }
+  nlp.lower = ev.to_scaled(lower);
+  nlp.upper = ev.to_scaled(upper);
+  nlp.objective = [&](const VecX& x) { return ev.at(x).objective_scaled; };
+  if (ev.equalities() > 0) {
+    nlp.equalities = [&](const VecX& x) { return ev.at(x).h; };
+  }
+  if (ev.inequalities() > 0) {
+    nlp.inequalities = [&](const VecX& x) { return ev.at(x).g; };
+  }
+
+  // One violation tolerance for the scaled NLP: the tightest tolerance / scale.
+  double violation_tol = std::numeric_limits<double>::infinity();
+  for (const TerminalConstraint& c : problem.terminal) {
+    violation_tol = std::min(violation_tol, c.tolerance / c.scale);
+  }
+  for (const PathConstraint& c : problem.path) {
+    violation_tol = std::min(violation_tol, c.tolerance / c.scale);
+  }
+  if (!std::isfinite(violation_tol)) {
+    violation_tol = options.multipliers.violation_tol;
+  }
+
+  MissionNlpResult r;
+  const VecX x0 = ev.to_scaled(initial);
+  const auto record = [&](int iteration, const VecX& x, const nlp::OuterIterate* outer) {
+    MissionIterate it;
+    it.iteration = iteration;
+    if (outer != nullptr) {
+      it.max_penalty = outer->max_penalty;
+      it.inner_message = outer->inner_message;
+    }
+    // The iterate's evaluation; re-running at a point already cached costs nothing.
+    it.point = ev.at(x).eval;
+    it.simulations = ev.simulations();
+    r.iterations.push_back(it);
+    if (progress) {
+      progress(r.iterations.back());
+    }
+  };
+  record(0, x0, nullptr);
+
+  if (options.method == "multipliers") {
+    nlp::MultiplierOptions mo = options.multipliers;
+    mo.violation_tol = violation_tol;
+    int outer = 0;
+    mo.on_outer = [&](const nlp::OuterIterate& o, const VecX& x) { record(++outer, x, &o); };
+    nlp::UnconstrainedOptions io = options.inner;
+    io.max_evaluations = std::min(io.max_evaluations, options.max_simulations);
+    const std::unique_ptr<nlp::UnconstrainedMinimiser> inner =
+        nlp::make_minimiser(options.minimiser, io, "solver.minimiser");
+    r.nlp = nlp::solve_method_of_multipliers(nlp, x0, *inner, mo);
+  } else if (options.method.rfind("nlopt:", 0) == 0) {
+    // One history row per gradient evaluation (SLSQP: per major iterate).
+    int iteration = 0;
+    VecX last = x0;
+    const std::function<void(const VecX&)> on_gradient = [&](const VecX& x) {
+      if (x != last) {
+        record(++iteration, x, nullptr);
+        last = x;
+      }
+    };
+    r.nlp = nlp::solve_with_nlopt(nlp, x0, options.method.substr(6), options.inner.x_tol,
+                             violation_tol, options.max_simulations, options.inner.differences,
+                             on_gradient);
+    if (r.nlp.x != last) {
+      record(++iteration, r.nlp.x, nullptr);
+    }
+  } else {
+    throw InputError("solver.method", "unknown method '" + options.method +
+                                          "': expected multipliers or nlopt:<ALGORITHM>");
+  }
+
+  const Point& best = ev.at(r.nlp.x);
+  r.values_si = best.eval.values_si;
+  r.best = best.eval;
+  r.run = best.run;
+  r.simulations = ev.simulations();
+  const bool within = best.eval.max_violation <= 1.0;
+  r.converged = r.nlp.converged && within;
+  r.message = r.nlp.message;
+  if (!within) {
+    r.message += fmt::format("; constraints NOT met: largest violation {:.3g} x its tolerance",
+                             best.eval.max_violation);
+  }
+  r.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace simspace::trajopt

@@ -1,0 +1,190 @@
+#pragma once
+/// The level-2 trajectory optimisation of paper §3.2 (eq. 57-60) on the flight simulator: a
+/// decision vector x = {a_1 .. a_w, d_1 .. d_q} (eq. 58: steering parameters and design
+/// variables, whatever the caller maps them to) is flown by a caller-supplied simulation, and
+/// the objective, terminal constraints and path constraints are read from the run's
+/// trajectory columns (sim/trajectory.hpp, docs/outputs.md).
+///
+/// This layer does not know mission files: `MissionNlp::simulate` turns a vector of design
+/// values (in SI) into a run. io/mission_problem.hpp builds it from a problem file by writing
+/// the values into the mission's keys; tests build it from C++ models directly.
+
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "simspace/math/types.hpp"
+#include "simspace/nlp/method_of_multipliers.hpp"
+#include "simspace/nlp/nlp_problem.hpp"
+#include "simspace/nlp/path_constraint.hpp"
+#include "simspace/sim/run.hpp"
+
+namespace simspace::trajopt {
+
+/// One optimised quantity of the decision vector, in SI units.
+struct DesignVariable {
+  std::string name;      ///< label used in outputs (unique)
+  double initial = 0.0;  ///< starting value [SI]
+  double lower = -std::numeric_limits<double>::infinity();  ///< bound [SI]
+  double upper = std::numeric_limits<double>::infinity();   ///< bound [SI]
+  /// Characteristic size [SI] > 0: the solvers see x / scale (order one). The default chosen
+  /// by `default_scale` is the bound range, or max(|initial|, 1) without finite bounds.
+  double scale = 0.0;
+};
+
+/// Where in a run a terminal value is read.
+struct RunInstant {
+  enum class Kind {
+    start,      ///< the first trajectory row (lift-off)
+    end,        ///< the last trajectory row (the final event of the run)
+    phase_end,  ///< the event that ended phase `phase`
+  };
+  Kind kind = Kind::end;
+  std::string phase;  ///< for phase_end
+};
+
+/// A value of a finished run: trajectory column `column` (in SI, e.g. m, rad)
+/// at `at`.
+struct RunValue {
+  std::string column;
+  RunInstant at;
+};
+
+/// Which side of a value a constraint keeps.
+enum class ConstraintSense {
+  equal,     ///< value == target
+  at_least,  ///< value >= target
+  at_most,   ///< value <= target
+};
+
+/// A terminal constraint (eq. 57's h or g on the end conditions): value (sense) target, where
+/// value is a run value or a design variable.
+struct TerminalConstraint {
+  std::string label;            ///< name in outputs
+  RunValue value;               ///< the constrained quantity [SI] ...
+  int design_variable = -1;     ///< ... or, if >= 0, this design variable [SI]
+  ConstraintSense sense = ConstraintSense::equal;
+  double target = 0.0;     ///< in the units of the value [SI]
+  double scale = 1.0;      ///< characteristic size > 0 (same units): the NLP sees value / scale
+  double tolerance = 0.0;  ///< acceptable |violation| (same units) >= 0: the stopping test
+};
+
+/// A path constraint xi(t) >= 0 on a trajectory column over the whole flight or some phases,
+/// turned into one inequality by the transformation functional of eq. 59
+/// (`path_constraint_functional`): xi = (limit - value) / scale for an upper limit,
+/// (value - limit) / scale for a lower one, sampled at every trajectory row.
+struct PathConstraint {
+  std::string label;
+  std::string column;                  ///< e.g. "qbar", "q_alpha", "axial_load_factor"
+  ConstraintSense sense = ConstraintSense::at_most;  ///< at_most or at_least (not equal)
+  double limit = 0.0;                  ///< [SI], the column's unit
+  double scale = 1.0;                  ///< [SI] > 0
+  double tolerance = 0.0;              ///< acceptable excess of the limit [SI] >= 0
+  std::vector<std::string> phases;     ///< only rows of these phases; empty: every row
+  nlp::PathConstraintConstants constants;   ///< A, B, C_max, C_min of eq. 59 (xi in scaled units)
+};
+
+/// The objective: minimise or maximise a run value or a design variable.
+struct MissionObjective {
+  bool maximise = false;
+  RunValue value;            ///< run value [SI] ...
+  int design_variable = -1;  ///< ... or, if >= 0, this design variable [SI]
+  double scale = 1.0;        ///< characteristic size > 0: the NLP minimises +-value / scale
+};
+
+/// The simulation of one decision vector: design values in SI (same order as `variables`).
+/// It may throw InputError (a value the mission rejects); a run that stops early (ground
+/// impact, numerical failure) is returned as such and read at its last row.
+using MissionSimulation = std::function<sim::RunResult(const std::vector<double>& values_si)>;
+
+/// Eq. 57-58 on the simulator.
+struct MissionNlp {
+  std::vector<DesignVariable> variables;
+  MissionObjective objective;
+  std::vector<TerminalConstraint> terminal;
+  std::vector<PathConstraint> path;
+  MissionSimulation simulate;
+};
+
+/// How to solve it.
+struct MissionNlpOptions {
+  /// "multipliers" (eq. 60, with `minimiser` as the inner step) or "nlopt:<ALG>" for an NLopt
+  /// algorithm with its own constraint handling (LD_SLSQP, LN_COBYLA), as a cross-check.
+  std::string method = "multipliers";
+  std::string minimiser = "bfgs";  ///< inner minimiser (make_minimiser names)
+  nlp::MultiplierOptions multipliers;   ///< outer loop; violation_tol is set from the tolerances
+  nlp::UnconstrainedOptions inner;      ///< inner minimiser stopping tests
+  int max_simulations = 20000;     ///< budget of runs (NLopt: maxeval)
+};
+
+/// One simulated decision vector, as recorded in the history.
+struct MissionEvaluation {
+  int simulation = 0;               ///< 1-based count of runs so far
+  std::vector<double> values_si;    ///< design values
+  double objective = 0.0;           ///< objective value [SI] (not scaled, not negated)
+  double max_violation = 0.0;       ///< largest violation / tolerance (<= 1: within tolerance)
+  std::vector<double> constraints;  ///< each terminal value then each path functional T_s
+  sim::StopReason stop = sim::StopReason::completed;
+};
+
+/// One outer iteration, for the history CSV and progress lines.
+struct MissionIterate {
+  int iteration = 0;              ///< 1-based outer iteration
+  MissionEvaluation point;        ///< the iterate at its end
+  int simulations = 0;            ///< runs so far
+  double max_penalty = 0.0;       ///< largest penalty constant after the Powell update
+  std::string inner_message;      ///< why the inner minimisation stopped
+};
+
+/// The outcome.
+struct MissionNlpResult {
+  bool converged = false;
+  std::string message;
+  std::vector<double> values_si;          ///< optimal design values
+  MissionEvaluation best;                 ///< evaluation at values_si
+  sim::RunResult run;                     ///< the run at values_si
+  nlp::NlpResult nlp;                          ///< the scaled NLP's result (multipliers etc.)
+  std::vector<MissionIterate> iterations; ///< one per outer iteration
+  int simulations = 0;                    ///< runs used
+  double wall_time_s = 0.0;
+};
+
+/// The default scale of a design variable (see DesignVariable::scale).
+double default_scale(const DesignVariable& variable);
+
+/// Checks the definition: at least one variable, unique names, lower <= initial <= upper,
+/// scales and tolerances > 0 / >= 0, design-variable indices in range, known trajectory
+/// columns (sim::column_index), path constraints not `equal`. Throws InputError naming
+/// "problem.<field>".
+void validate(const MissionNlp& problem);
+
+/// Reads a run value; a phase_end whose phase never ended reads the last row. Throws
+/// InputError for an unknown column.
+double read_run_value(const sim::RunResult& run, const RunValue& value);
+
+/// |violation| of a terminal constraint for `value` [SI]: |value - target| for an
+/// equality, the shortfall beyond the bound for an inequality (0 when met).
+double terminal_violation(const TerminalConstraint& constraint, double value);
+
+/// The extreme of a path constraint's column over the rows it applies to (its phases): the
+/// largest value for an upper limit, the smallest for a lower one; -inf / +inf when no row
+/// applies. Throws InputError for an unknown column.
+double path_extreme(const sim::RunResult& run, const PathConstraint& constraint);
+
+/// Evaluates one decision vector (runs the simulation once).
+MissionEvaluation evaluate_mission(const MissionNlp& problem, const std::vector<double>& values_si);
+
+/// Called after each outer iteration (progress lines).
+using MissionProgress = std::function<void(const MissionIterate&)>;
+
+/// Solves the problem from the variables' initial values. The NLP sees x_i / scale_i, the
+/// objective +-value / scale, and each constraint (value - target) / scale; the outer loop
+/// stops when every |violation| <= its tolerance and the multipliers settle. Runs are cached
+/// per decision vector, so objective and constraints at one x cost one simulation.
+MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOptions& options,
+                                   const MissionProgress& progress = {});
+
+}  // namespace simspace::trajopt
