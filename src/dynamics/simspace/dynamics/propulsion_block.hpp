@@ -10,7 +10,8 @@
 namespace simspace::dynamics {
 
 /// Block "propulsion": reads propellant, pressure, cg_body and the discrete state (ignition
-/// times, cut-offs, attached stages); writes thrust_force_body = sum F_i, thrust_moment_body =
+/// times, cut-offs, attached stages: a motor burns while its stage and the stage of its tank are
+/// attached); writes thrust_force_body = sum F_i, thrust_moment_body =
 /// sum (r_i - cg) x F_i (eq. 26, M_T), thrust = sum |F_i|, mass_flow, propellant_rate (per
 /// tank) and jet_exit_body (the flow-weighted thrust point; the cg when nothing flows).
 class PropulsionBlock final : public flow::Block {

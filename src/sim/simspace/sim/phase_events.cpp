@@ -104,7 +104,7 @@ std::string phase_key(const PhaseConfig& phase, const char* what) {
 
 bool is_burning(const vehicle::Vehicle& veh, const DiscreteState& ds, std::size_t i) {
   return !std::isnan(ds.ignition_time_s(i)) && !ds.cut_off(i) &&
-         ds.attached().stage(veh.motor_stage(i));
+         ds.attached().stage(veh.motor_stage(i)) && ds.attached().stage(veh.motor_tank(i));
 }
 
 PhaseEvents make_phase_events(FlightSystem& system, const PhaseConfig& phase,

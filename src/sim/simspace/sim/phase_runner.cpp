@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include "simspace/core/error.hpp"
@@ -21,12 +22,24 @@ void apply_transitions(const vehicle::Vehicle& veh, const PhaseConfig& phase, do
       ds.jettison_item(part.index);
     }
   }
+  // A cross-fed engine whose tank left with a jettisoned stage has no propellant: it stops.
+  for (std::size_t i = 0; i < veh.motor_count(); ++i) {
+    if (!ds.attached().stage(veh.motor_tank(i)) && !std::isnan(ds.ignition_time_s(i)) &&
+        !ds.cut_off(i)) {
+      ds.shut_down(i);
+    }
+  }
   for (const std::string& name : phase.cut_off) ds.shut_down(veh.motor_index(name));
   for (const std::string& name : phase.ignite) {
     const std::size_t i = veh.motor_index(name);
     if (!ds.attached().stage(veh.motor_stage(i))) {
       throw InputError(phase_key(phase, "ignite"),
                        "motor '" + name + "' belongs to a stage already jettisoned");
+    }
+    if (!ds.attached().stage(veh.motor_tank(i))) {
+      throw InputError(phase_key(phase, "ignite"),
+                       "motor '" + name + "' is fed from the tank of stage '" +
+                           veh.stage(veh.motor_tank(i)).name + "', already jettisoned");
     }
     ds.ignite(i, t);
   }
