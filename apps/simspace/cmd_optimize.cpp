@@ -64,12 +64,11 @@ void print_staging(const nlohmann::json& s, bool quiet) {
              s.value("propellant_mass_kg", 0.0));
 }
 
-int optimize(const OptimizeOptions& o) {
-  const std::filesystem::path problem_file(o.file);
-  const io::ConfigNode root = io::load_config(problem_file);
-  const std::filesystem::path dir =
-      o.out_dir.empty() ? std::filesystem::path("out") / problem_file.stem()
-                        : std::filesystem::path(o.out_dir);
+/// Checks that the problem has a part the level can solve and no unknown top-level key; loads
+/// the mission part for level 2 (null otherwise). Reported before any output is written.
+std::shared_ptr<io::MissionProblem> read_problem(const io::ConfigNode& root,
+                                                 const std::filesystem::path& problem_file,
+                                                 int level) {
   root.ignore("name");
   root.ignore("description");
   const bool has_staging = root.has("staging");
@@ -79,22 +78,17 @@ int optimize(const OptimizeOptions& o) {
                      "a problem file needs a staging: section (levels 1 and 2) or a mission: "
                      "part (level 2), see docs/optimization.md");
   }
-  if (o.level == 1 && !has_staging) {
+  if (level == 1 && !has_staging) {
     throw InputError(root.where(), "level 1 needs a staging: section (the mission part is a "
                                    "level-2 problem: use --level 2)");
   }
-  int status = 0;
-  std::ostream discard(nullptr);  // a stream without a buffer drops what it is given
-  std::ostream& log = o.quiet ? discard : std::cout;
-
   std::shared_ptr<io::MissionProblem> mission;
-  if (has_mission && o.level == 2) {
+  if (has_mission && level == 2) {
     mission = io::load_mission_problem(root, problem_file);
   } else {
     for (std::string_view key : k_mission_keys) root.ignore(key);
   }
-  // An unknown top-level key is reported before any output is written (the keys inside the
-  // sections are checked by the final require_all_used, as they are read).
+  // The keys inside the sections are checked by the final require_all_used, as they are read.
   for (const io::ConfigNode& entry : root.entries()) {
     if (!entry.used() && entry.name() != "staging") {
       throw InputError(entry.where(),
@@ -103,7 +97,64 @@ int optimize(const OptimizeOptions& o) {
                        "constraints, solver)");
     }
   }
+  return mission;
+}
+
+/// Prints a solved trajectory NLP: design variables, constraints, cost and output files.
+void print_mission_result(const trajopt::MissionNlpResult& r, const nlohmann::json& j,
+                          const std::filesystem::path& dir) {
+  fmt::print("{}: {}\n", r.converged ? "converged" : "NOT converged", r.message);
+  for (const auto& v : j["design_variables"]) {
+    fmt::print("  {:<24} {:>16.8g} {}\n", v["name"].get<std::string>(),
+               v["optimum"].get<double>(), v["unit"].get<std::string>());
+  }
+  for (const auto& c : j["constraints"]) {
+    const double shown =
+        c.contains("value") ? c["value"].get<double>() : c["extreme"].get<double>();
+    fmt::print("  {:<24} {:>16.8g} {} {}\n", c["name"].get<std::string>(), shown,
+               c["unit"].get<std::string>(), c["met"].get<bool>() ? "(met)" : "(NOT met)");
+  }
+  fmt::print("{} runs, {:.2f} s wall time\n", r.simulations, r.wall_time_s);
+  fmt::print("outputs: {}\n", (dir / "mission.yaml").string());
+  for (const char* file : {"history.csv", "summary.json", "trajectory.csv"}) {
+    fmt::print("         {}\n", (dir / file).string());
+  }
+}
+
+/// Solves the trajectory NLP and writes its outputs; returns its summary.json part.
+nlohmann::json solve_mission(const io::MissionProblem& mission, const OptimizeOptions& o,
+                             const std::filesystem::path& dir, bool& converged) {
+  if (!o.quiet) {
+    fmt::print("{}: level 2 trajectory NLP, {} design variables, {} terminal and {} path "
+               "constraints, {}\n",
+               o.file, mission.nlp.variables.size(), mission.nlp.terminal.size(),
+               mission.nlp.path.size(),
+               mission.options.method == "multipliers"
+                   ? "method of multipliers (inner " + mission.options.minimiser + ")"
+                   : mission.options.method);
+  }
+  const trajopt::MissionNlpResult r = trajopt::solve_mission_nlp(
+      mission.nlp, mission.options, [&](const trajopt::MissionIterate& it) {
+        if (!o.quiet) fmt::print("{}\n", io::progress_line(mission, it));
+      });
+  nlohmann::json j = io::write_mission_optimisation(mission, r, dir);
+  if (!o.quiet) print_mission_result(r, j, dir);
+  converged = r.converged;
+  return j;
+}
+
+int optimize(const OptimizeOptions& o) {
+  const std::filesystem::path problem_file(o.file);
+  const io::ConfigNode root = io::load_config(problem_file);
+  const std::filesystem::path dir =
+      o.out_dir.empty() ? std::filesystem::path("out") / problem_file.stem()
+                        : std::filesystem::path(o.out_dir);
+  const std::shared_ptr<io::MissionProblem> mission = read_problem(root, problem_file, o.level);
+  int status = 0;
+  std::ostream discard(nullptr);  // a stream without a buffer drops what it is given
+  std::ostream& log = o.quiet ? discard : std::cout;
   nlohmann::json staging;
+  const bool has_staging = root.has("staging");
   if (has_staging) {
     const io::ConfigNode& section = root.at("staging");
     const hste::SizingStudy study = io::read_sizing_study(section, o.level);
@@ -117,42 +168,12 @@ int optimize(const OptimizeOptions& o) {
   }
   root.require_all_used();
   if (mission) {
-    if (!o.quiet) {
-      fmt::print("{}: level 2 trajectory NLP, {} design variables, {} terminal and {} path "
-                 "constraints, {}\n",
-                 o.file, mission->nlp.variables.size(), mission->nlp.terminal.size(),
-                 mission->nlp.path.size(),
-                 mission->options.method == "multipliers"
-                     ? "method of multipliers (inner " + mission->options.minimiser + ")"
-                     : mission->options.method);
-    }
-    const trajopt::MissionNlpResult r = trajopt::solve_mission_nlp(
-        mission->nlp, mission->options, [&](const trajopt::MissionIterate& it) {
-          if (!o.quiet) fmt::print("{}\n", io::progress_line(*mission, it));
-        });
-    const nlohmann::json j = io::write_mission_optimisation(*mission, r, dir);
+    bool converged = false;
+    const nlohmann::json j = solve_mission(*mission, o, dir, converged);
     if (has_staging) {
       write_json(dir / "summary.json", nlohmann::json{{"staging", staging}, {"trajectory", j}});
     }
-    if (!o.quiet) {
-      fmt::print("{}: {}\n", r.converged ? "converged" : "NOT converged", r.message);
-      for (const auto& v : j["design_variables"]) {
-        fmt::print("  {:<24} {:>16.8g} {}\n", v["name"].get<std::string>(),
-                   v["optimum"].get<double>(), v["unit"].get<std::string>());
-      }
-      for (const auto& c : j["constraints"]) {
-        const double shown = c.contains("value") ? c["value"].get<double>()
-                                                 : c["extreme"].get<double>();
-        fmt::print("  {:<24} {:>16.8g} {} {}\n", c["name"].get<std::string>(), shown,
-                   c["unit"].get<std::string>(), c["met"].get<bool>() ? "(met)" : "(NOT met)");
-      }
-      fmt::print("{} runs, {:.2f} s wall time\n", r.simulations, r.wall_time_s);
-      fmt::print("outputs: {}\n", (dir / "mission.yaml").string());
-      fmt::print("         {}\n", (dir / "history.csv").string());
-      fmt::print("         {}\n", (dir / "summary.json").string());
-      fmt::print("         {}\n", (dir / "trajectory.csv").string());
-    }
-    if (!r.converged) status = 1;
+    if (!converged) status = 1;
   }
   return status;
 }
