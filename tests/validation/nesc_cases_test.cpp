@@ -6,8 +6,8 @@
 // tools' values. The spread of the tools is the accuracy a correct simulation reaches; the
 // margin only covers what the spread cannot: instants where the tools agree closer than the
 // differences that legitimately remain between correct implementations (the atmosphere model's
-// own rounding, the tools' printed precision, the integration error of rk4 at 0.01 s). Each
-// margin is stated below with its reason. The test prints, per case and column, the worst ratio
+// own rounding, the tools' printed precision, the integration error of the examples' dopri5
+// at 1e-12, no larger than rk4 at 0.01 s). Each margin is stated below with its reason. The test prints, per case and column, the worst ratio
 // |ours - mean of tools| / max(spread, margin) and the worst excess beyond the band in margins.
 
 #include <gtest/gtest.h>
@@ -35,7 +35,7 @@ using testing::NescCase;
 
 // ---- Margins (in the NESC columns' units) ---------------------------------------------------
 //
-// Two parts. A floor per column for what the tools print and rk4 at 0.01 s leaves (below),
+// Two parts. A floor per column for what the tools print and the integration leaves (below),
 // and, for every column that the air's density reaches, an allowance for the tools' different
 // US 1976 densities:
 //
@@ -54,7 +54,8 @@ using testing::NescCase;
 constexpr double k_density_rel = 4e-6;
 
 /// Altitude [ft]: 1e-3 ft (0.3 mm). The tools print 9-12 significant digits (1e-4 ft or
-/// better at 30,000 ft) and rk4 at 0.01 s is accurate to ~1e-9 ft here.
+/// better at 30,000 ft) and the integration (dopri5 at 1e-12, as rk4 at 0.01 s) is accurate to
+/// ~1e-9 ft here.
 constexpr double k_altitude_margin_ft = 1e-3;
 /// Latitude and longitude [deg]: 1e-9 deg (0.1 mm on the ground), ten units of the last digit
 /// the tools print of the ~5e-5 deg longitude drift of the dropped cases.
