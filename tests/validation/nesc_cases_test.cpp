@@ -7,8 +7,9 @@
 // margin only covers what the spread cannot: instants where the tools agree closer than the
 // differences that legitimately remain between correct implementations (the atmosphere model's
 // own rounding, the tools' printed precision, the integration error of the examples' dopri5
-// at 1e-12, no larger than rk4 at 0.01 s). Each margin is stated below with its reason. The test prints, per case and column, the worst ratio
-// |ours - mean of tools| / max(spread, margin) and the worst excess beyond the band in margins.
+// at 1e-12, no larger than rk4 at 0.01 s). Each margin is stated below with its reason. The
+// test prints, per case and column, the worst ratio |ours - mean of tools| / max(spread,
+// margin) and the worst excess beyond the band in margins.
 
 #include <gtest/gtest.h>
 
