@@ -11,6 +11,7 @@
 
 #include "simspace/core/constants.hpp"
 #include "simspace/core/error.hpp"
+#include "simspace/math/frames.hpp"
 
 namespace simspace::math {
 namespace {
@@ -248,6 +249,42 @@ TEST(Geodetic, GeocentricLatitudeAndSurfaceRadius) {
   // Largest geodetic - geocentric difference, near 45 deg: 0.1924 deg (11.5 arc minutes).
   EXPECT_NEAR((45.0 * k_deg - geocentric_latitude_of_surface_rad(45.0 * k_deg, w)) / k_deg, 0.19242,
               1e-4);
+}
+
+}  // namespace
+}  // namespace simspace::math
+
+namespace simspace::math {
+namespace {
+
+/// Sines and cosines from the foot point's normal equal those of the angles to a few units of
+/// rounding.
+constexpr double k_trig_tol = 4e-16;
+
+TEST(GeodeticFrame, SinesAndCosinesAreThoseOfTheAngles) {
+  const Ellipsoid wgs84 = Ellipsoid::wgs84();
+  const Ellipsoid sphere = Ellipsoid::sphere(6.371e6);
+  const std::vector<Vec3> points = {
+      {6.4e6, 0.0, 0.0},         {0.0, 0.0, 6.4e6},       {0.0, 0.0, -6.4e6},
+      {4.0e6, -3.0e6, 3.5e6},    {-1.0e6, 2.0e6, -6.0e6}, {-6.5e6, -1.0e-3, 10.0},
+      {1.0e3, 0.0, 0.0},  // inside the evolute's cusp, on the equatorial plane
+      {3.0e7, 4.0e7, -2.0e7},
+  };
+  for (const Ellipsoid& ell : {wgs84, sphere}) {
+    for (const Vec3& r : points) {
+      const GeodeticFrame f = geodetic_frame_from_ecef(r, ell);
+      const Geodetic g = geodetic_from_ecef(r, ell);
+      EXPECT_EQ(f.position.lat_rad, g.lat_rad);
+      EXPECT_EQ(f.position.alt_m, g.alt_m);
+      EXPECT_NEAR(f.sin_lat, std::sin(g.lat_rad), k_trig_tol) << r.transpose();
+      EXPECT_NEAR(f.cos_lat, std::cos(g.lat_rad), k_trig_tol) << r.transpose();
+      EXPECT_NEAR(f.sin_lon, std::sin(g.lon_rad), k_trig_tol) << r.transpose();
+      EXPECT_NEAR(f.cos_lon, std::cos(g.lon_rad), k_trig_tol) << r.transpose();
+      const Mat3 from_trig = dcm_ned_from_ecef(f.sin_lat, f.cos_lat, f.sin_lon, f.cos_lon);
+      EXPECT_LT((from_trig - dcm_ned_from_ecef(g.lat_rad, g.lon_rad)).cwiseAbs().maxCoeff(),
+                2 * k_trig_tol);
+    }
+  }
 }
 
 }  // namespace

@@ -30,8 +30,10 @@ void EarthPositionBlock::do_evaluate(double t_s, flow::Workspace& ws) const {
   const Vec3 r_ecef = c_ecef_eci * r;
   const Vec3 v_ecef =
       c_ecef_eci * earth_relative_velocity_eci(r, get3(ws, v_.v_eci), rotation_.rate_rad_s);
-  const math::Geodetic g = math::geodetic_from_ecef(r_ecef, shape_);
-  const Mat3 c_ned_ecef = math::dcm_ned_from_ecef(g.lat_rad, g.lon_rad);
+  const math::GeodeticFrame frame = math::geodetic_frame_from_ecef(r_ecef, shape_);
+  const math::Geodetic& g = frame.position;
+  const Mat3 c_ned_ecef =
+      math::dcm_ned_from_ecef(frame.sin_lat, frame.cos_lat, frame.sin_lon, frame.cos_lon);
   put3(ws, v_.r_ecef) = r_ecef;
   put3(ws, v_.v_ecef) = v_ecef;
   ws.scalar(v_.latitude) = g.lat_rad;

@@ -32,10 +32,11 @@ PosVel eci_from_ecef(const PosVel& ecef, double era_rad, double omega_rad_s) {
 }
 
 Mat3 dcm_ned_from_ecef(double geodetic_lat_rad, double lon_rad) {
-  const double sl = std::sin(geodetic_lat_rad);
-  const double cl = std::cos(geodetic_lat_rad);
-  const double so = std::sin(lon_rad);
-  const double co = std::cos(lon_rad);
+  return dcm_ned_from_ecef(std::sin(geodetic_lat_rad), std::cos(geodetic_lat_rad),
+                           std::sin(lon_rad), std::cos(lon_rad));
+}
+
+Mat3 dcm_ned_from_ecef(double sl, double cl, double so, double co) {
   Mat3 m;
   m << -sl * co, -sl * so, cl,  //
       -so, co, 0.0,             //

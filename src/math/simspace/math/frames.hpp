@@ -40,6 +40,8 @@ PosVel eci_from_ecef(const PosVel& ecef, double era_rad, double omega_rad_s);
 /// unit vectors in ECEF: north = (-sin lat cos lon, -sin lat sin lon, cos lat),
 /// east = (-sin lon, cos lon, 0), down = (-cos lat cos lon, -cos lat sin lon, -sin lat).
 Mat3 dcm_ned_from_ecef(double geodetic_lat_rad, double lon_rad);
+/// The same from the sines and cosines of latitude and longitude.
+Mat3 dcm_ned_from_ecef(double sin_lat, double cos_lat, double sin_lon, double cos_lon);
 /// C_enu_from_ecef at geodetic latitude and longitude [rad]: rows east, north, up.
 Mat3 dcm_enu_from_ecef(double geodetic_lat_rad, double lon_rad);
 

@@ -21,6 +21,8 @@ constexpr int k_max_foot_iterations = 200;
 struct MeridianFoot {
   double lat_rad;
   double alt_m;
+  double cos_lat;  ///< of lat_rad, from the normal's components (no trigonometric call)
+  double sin_lat;
 };
 
 /// |(u, v)|: the plain square root of the sum of squares where that sum is a normal number
@@ -72,20 +74,24 @@ MeridianFoot foot_first_quadrant(double rho, double z, double a, double b) {
   const double t = s - b2;
   const double n0 = rho / (s + c2);  // ellipse normal at the foot point, scaled: (x0/a^2, x1/b^2)
   const double n1 = z / s;
-  return {std::atan2(n1, n0), t * norm2(n0, n1)};
+  const double n = norm2(n0, n1);
+  return {std::atan2(n1, n0), t * n, n0 / n, n1 / n};
 }
 
 /// Foot point for any rho >= 0, z >= 0, with the axes handled exactly.
 MeridianFoot foot_point(double rho, double z, double a, double b) {
-  if (rho == 0.0) return {0.5 * constants::k_pi, z - b};  // on the polar axis: pole is nearest
+  if (rho == 0.0) return {0.5 * constants::k_pi, z - b, 0.0, 1.0};  // the pole is nearest
   if (z == 0.0) {
     const double c2 = (a - b) * (a + b);
     // On the equatorial plane outside the evolute's cusp rho = c2 / a the equator is nearest;
     // inside it, the point x0 = a^2 rho / c2 on the ellipse (upper half chosen).
-    if (rho * a >= c2) return {0.0, rho - a};
+    if (rho * a >= c2) return {0.0, rho - a, 1.0, 0.0};
     const double x0 = a * a * rho / c2;
     const double x1 = b * std::sqrt(std::max(0.0, 1.0 - (x0 / a) * (x0 / a)));
-    return {std::atan2(x1 / (b * b), x0 / (a * a)), -std::hypot(x0 - rho, x1)};
+    const double n0 = x0 / (a * a);
+    const double n1 = x1 / (b * b);
+    const double n = std::hypot(n0, n1);
+    return {std::atan2(n1, n0), -std::hypot(x0 - rho, x1), n0 / n, n1 / n};
   }
   return foot_first_quadrant(rho, z, a, b);
 }
@@ -141,15 +147,29 @@ Vec3 ecef_from_geodetic(const Geodetic& g, const Ellipsoid& ell) {
 }
 
 Geodetic geodetic_from_ecef(const Vec3& r_ecef_m, const Ellipsoid& ell) {
+  return geodetic_frame_from_ecef(r_ecef_m, ell).position;
+}
+
+GeodeticFrame geodetic_frame_from_ecef(const Vec3& r_ecef_m, const Ellipsoid& ell) {
   const double rho = std::hypot(r_ecef_m.x(), r_ecef_m.y());
   double lon = (rho > 0.0) ? std::atan2(r_ecef_m.y(), r_ecef_m.x()) : 0.0;
   if (lon == -constants::k_pi) lon = constants::k_pi;  // keep (-pi, pi]
+  GeodeticFrame out;
+  out.cos_lon = rho > 0.0 ? r_ecef_m.x() / rho : 1.0;
+  out.sin_lon = rho > 0.0 ? r_ecef_m.y() / rho : 0.0;
   const double z = r_ecef_m.z();
   if (ell.f == 0.0) {
-    return {std::atan2(z, rho), lon, std::hypot(rho, z) - ell.a_m};
+    const double r = std::hypot(rho, z);
+    out.position = {std::atan2(z, rho), lon, r - ell.a_m};
+    out.cos_lat = r > 0.0 ? rho / r : 1.0;
+    out.sin_lat = r > 0.0 ? z / r : 0.0;
+    return out;
   }
   const MeridianFoot foot = foot_point(rho, std::abs(z), ell.a_m, ell.b_m());
-  return {std::copysign(foot.lat_rad, z), lon, foot.alt_m};
+  out.position = {std::copysign(foot.lat_rad, z), lon, foot.alt_m};
+  out.cos_lat = foot.cos_lat;
+  out.sin_lat = std::copysign(foot.sin_lat, z);
+  return out;
 }
 
 double prime_vertical_radius_m(double lat_rad, const Ellipsoid& ell) {

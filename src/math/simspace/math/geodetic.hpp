@@ -59,6 +59,16 @@ Vec3 ecef_from_geodetic(const Geodetic& g, const Ellipsoid& ell);
 /// Longitude is 0 on the z axis.
 Geodetic geodetic_from_ecef(const Vec3& r_ecef_m, const Ellipsoid& ell);
 
+/// Geodetic coordinates with the sines and cosines of latitude and longitude, as the local
+/// frames need them: from the foot point's normal and the position's components, without a
+/// trigonometric call (each equal to sin/cos of the angle to rounding).
+struct GeodeticFrame {
+  Geodetic position;
+  double sin_lat = 0.0, cos_lat = 1.0, sin_lon = 0.0, cos_lon = 1.0;
+};
+/// geodetic_from_ecef with the sines and cosines of GeodeticFrame.
+GeodeticFrame geodetic_frame_from_ecef(const Vec3& r_ecef_m, const Ellipsoid& ell);
+
 /// Prime-vertical radius of curvature N = a / sqrt(1 - e^2 sin^2 lat) [m] at geodetic latitude.
 double prime_vertical_radius_m(double lat_rad, const Ellipsoid& ell);
 /// Meridian radius of curvature M = a (1 - e^2) / (1 - e^2 sin^2 lat)^(3/2) [m].
