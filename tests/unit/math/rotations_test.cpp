@@ -272,3 +272,21 @@ TEST(EulerRates, PaperEq31IsTheCorrected231Relation) {
 
 }  // namespace
 }  // namespace simspace::math
+
+namespace simspace::math {
+namespace {
+
+TEST(Rotations, Euler321FromSinesAndCosinesIsTheAngleForm) {
+  // The two forms round differently in the last place only.
+  constexpr double k_tol = 4e-16;
+  for (const Vec3& a : {Vec3(0.3, -1.2, 2.5), Vec3(-2.9, 1.5, -0.4), Vec3(1.0, 0.0, 0.0)}) {
+    const Mat3 from_trig =
+        dcm_from_euler321(SinCos{std::sin(a[0]), std::cos(a[0])},
+                          SinCos{std::sin(a[1]), std::cos(a[1])}, SinCos{std::sin(a[2]), std::cos(a[2])});
+    EXPECT_LT((from_trig - dcm_from_euler321(a[0], a[1], a[2])).cwiseAbs().maxCoeff(), k_tol)
+        << a.transpose();
+  }
+}
+
+}  // namespace
+}  // namespace simspace::math

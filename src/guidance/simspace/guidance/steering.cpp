@@ -202,7 +202,10 @@ AttitudeCommand PitchKick::do_command(const GuidanceInput& in) const {
 
 // --- GravityTurn -------------------------------------------------------------------------------
 
-GravityTurn::GravityTurn(const GravityTurnConfig& config) : config_(config) {
+GravityTurn::GravityTurn(const GravityTurnConfig& config)
+    : config_(config),
+      azimuth_{std::sin(config.launch_azimuth_rad), std::cos(config.launch_azimuth_rad)},
+      roll_{std::sin(config.roll_rad), std::cos(config.roll_rad)} {
   require_finite(config.launch_azimuth_rad, "gravity_turn.launch_azimuth_rad");
   require_finite(config.roll_rad, "gravity_turn.roll_rad");
   if (!(config.min_speed_m_s > 0.0) || !std::isfinite(config.min_speed_m_s)) {
@@ -222,13 +225,14 @@ AttitudeCommand GravityTurn::do_command(const GuidanceInput& in) const {
     cmd.dcm_body_from_eci = in.dcm_body_from_eci;
     return cmd;
   }
+  // The command's heading and flight-path angle are those of v_rel: their sines and cosines
+  // are its components over its norms (no trigonometric call).
   const double horizontal_m_s = std::hypot(v.x(), v.y());
-  const double heading_rad = horizontal_m_s <= k_vertical_ratio * speed_m_s
-                                 ? config_.launch_azimuth_rad
-                                 : std::atan2(v.y(), v.x());
-  const double gamma_rad = std::atan2(-v.z(), horizontal_m_s);
-  cmd.dcm_body_from_eci =
-      math::dcm_from_euler321(heading_rad, gamma_rad, config_.roll_rad) * in.dcm_ned_from_eci;
+  const bool vertical = horizontal_m_s <= k_vertical_ratio * speed_m_s;
+  const math::SinCos heading =
+      vertical ? azimuth_ : math::SinCos{v.y() / horizontal_m_s, v.x() / horizontal_m_s};
+  const math::SinCos gamma{-v.z() / speed_m_s, horizontal_m_s / speed_m_s};
+  cmd.dcm_body_from_eci = math::dcm_from_euler321(heading, gamma, roll_) * in.dcm_ned_from_eci;
 
   // Feed-forward rate (header comment). All vectors in ECI unless named _ned.
   const Mat3& c_ned_eci = in.dcm_ned_from_eci;
@@ -244,13 +248,13 @@ AttitudeCommand GravityTurn::do_command(const GuidanceInput& in) const {
   // Heading rate of v_rel seen in NED: d(v_rel_ned)/dt = C (dv_rel - omega_ned x v_rel); the
   // along-track part of the acceleration, left out of dv_rel, does not change the heading.
   double heading_rate_rad_s = 0.0;
-  if (horizontal_m_s > k_vertical_ratio * speed_m_s) {
+  if (!vertical) {
     const Vec3 dv_ned = c_ned_eci * (dv_rel - omega_ned.cross(v_rel));
     heading_rate_rad_s =
         (v.x() * dv_ned.y() - v.y() * dv_ned.x()) / (horizontal_m_s * horizontal_m_s);
   }
   const double roll_rate_rad_s =
-      x_axis.dot(omega_ned) - heading_rate_rad_s * std::sin(gamma_rad);
+      x_axis.dot(omega_ned) - heading_rate_rad_s * gamma.sin;
   cmd.omega_body_rad_s = cmd.dcm_body_from_eci * (omega_perp + roll_rate_rad_s * x_axis);
   return cmd;
 }

@@ -192,6 +192,8 @@ class GravityTurn final : public SteeringLaw {
  private:
   AttitudeCommand do_command(const GuidanceInput& in) const override;
   GravityTurnConfig config_;
+  math::SinCos azimuth_;  ///< of config_.launch_azimuth_rad
+  math::SinCos roll_;     ///< of config_.roll_rad
 };
 
 /// Config of LinearTangent.

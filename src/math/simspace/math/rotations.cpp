@@ -168,6 +168,16 @@ Mat3 dcm_from_euler321(double yaw_rad, double pitch_rad, double roll_rad) {
   return dcm_from_euler(EulerSequence::zyx, Vec3(yaw_rad, pitch_rad, roll_rad));
 }
 
+Mat3 dcm_from_euler321(const SinCos& y, const SinCos& p, const SinCos& r) {
+  Mat3 m;
+  m << p.cos * y.cos, p.cos * y.sin, -p.sin,                                  //
+      r.sin * p.sin * y.cos - r.cos * y.sin, r.sin * p.sin * y.sin + r.cos * y.cos,
+      r.sin * p.cos,  //
+      r.cos * p.sin * y.cos + r.sin * y.sin, r.cos * p.sin * y.sin - r.sin * y.cos,
+      r.cos * p.cos;
+  return m;
+}
+
 Vec3 euler321_from_dcm(const Mat3& dcm) {
   return euler_from_dcm(EulerSequence::zyx, dcm);
 }

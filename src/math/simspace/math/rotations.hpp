@@ -60,6 +60,16 @@ Vec3 euler_from_dcm(EulerSequence seq, const Mat3& dcm);
 
 /// C_body_from_ned = rot_x(roll) * rot_y(pitch) * rot_z(yaw) (3-2-1 sequence), radians.
 Mat3 dcm_from_euler321(double yaw_rad, double pitch_rad, double roll_rad);
+/// The sine and cosine of an angle, for the rotations built without a trigonometric call.
+struct SinCos {
+  double sin = 0.0;
+  double cos = 1.0;
+};
+/// The same 3-2-1 DCM from the angles' sines and cosines:
+///     [ cp cy,             cp sy,             -sp   ]
+///     [ sr sp cy - cr sy,  sr sp sy + cr cy,  sr cp ]
+///     [ cr sp cy + sr sy,  cr sp sy - sr cy,  cr cp ].
+Mat3 dcm_from_euler321(const SinCos& yaw, const SinCos& pitch, const SinCos& roll);
 /// (yaw, pitch, roll) [rad] of a 3-2-1 DCM; yaw, roll in [-pi, pi], pitch in [-pi/2, pi/2].
 /// At pitch = +-90 deg, roll = 0 and yaw carries the rotation (see euler_from_dcm).
 Vec3 euler321_from_dcm(const Mat3& dcm);
