@@ -64,6 +64,10 @@ class MotionModel {
                                              const StateLayout& layout) const = 0;
   /// The body forces the translational equation sums.
   virtual std::vector<flow::VarId> forces(const dynamics::FlightVariables& v) const = 0;
+  /// The body's rate relative to inertial space, body axes [rad/s], after an evaluation into
+  /// `ws`: the integrated rate, or zero for a translational flight (the outputs' p, q, r).
+  virtual Vec3 body_rate_rad_s(const flow::Workspace& ws,
+                               const dynamics::FlightVariables& v) const = 0;
   /// How the aerodynamic block of `phase` is wired (a body rate and incidence-rate terms exist
   /// only for a rotating body).
   virtual dynamics::AeroWiring aero_wiring(const PhaseConfig& phase) const = 0;

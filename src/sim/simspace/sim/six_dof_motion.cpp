@@ -8,6 +8,7 @@
 #include "simspace/dynamics/equations_of_motion.hpp"
 #include "simspace/dynamics/jet_damping_block.hpp"
 #include "simspace/dynamics/mass_properties_block.hpp"
+#include "simspace/flow/access.hpp"
 #include "simspace/guidance/control_block.hpp"
 #include "simspace/guidance/steering_block.hpp"
 #include "simspace/math/rotations.hpp"
@@ -46,6 +47,11 @@ class SixDofMotion final : public MotionModel {
 
   std::vector<flow::VarId> forces(const dynamics::FlightVariables& v) const override {
     return {v.thrust_force_body, v.aero_force_body, v.control_force_body, v.jet_force_body};
+  }
+
+  Vec3 body_rate_rad_s(const flow::Workspace& ws,
+                       const dynamics::FlightVariables& v) const override {
+    return flow::get3(ws, v.omega_body);
   }
 
   dynamics::AeroWiring aero_wiring(const PhaseConfig& phase) const override {

@@ -33,6 +33,10 @@ class ThreeDofMotion final : public MotionModel {
     return {v.thrust_force_body, v.aero_force_body};
   }
 
+  Vec3 body_rate_rad_s(const flow::Workspace&, const dynamics::FlightVariables&) const override {
+    return Vec3::Zero();
+  }
+
   dynamics::AeroWiring aero_wiring(const PhaseConfig&) const override { return {}; }
 
   void add_blocks(const PhaseSetup& s, BlockList& blocks) const override {

@@ -170,11 +170,9 @@ std::vector<double> sample_trajectory(FlightSystem& system, const DiscreteState&
     return n > 0 ? std::asin(std::clamp(-ned.z() / n, -1.0, 1.0)) : 0.0;
   };
 
-  Vec3 omega = Vec3::Zero();
-  if (model.six_dof()) omega = v3(v.omega_body);
-  const Vec3 f_nongrav =
-      v3(v.thrust_force_body) + v3(v.aero_force_body) +
-      (model.six_dof() ? Vec3(v3(v.control_force_body) + v3(v.jet_force_body)) : Vec3::Zero());
+  const Vec3 omega = model.motion().body_rate_rad_s(ws, v);
+  Vec3 f_nongrav = Vec3::Zero();  // the forces the translational equation sums, in its order
+  for (const VarId force : model.motion().forces(v)) f_nongrav += v3(force);
   const Vec3 v_air_body = v3(v.v_air_body);
   const Vec3 aero_f = v3(v.aero_force_body);
   const double drag = v_air_body.norm() > 0 ? -aero_f.dot(v_air_body.normalized()) : 0.0;
