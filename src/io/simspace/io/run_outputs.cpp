@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -91,6 +93,13 @@ void write_atomically(const std::filesystem::path& path,
 
 void write_trajectory_csv(const sim::Trajectory& trajectory, std::ostream& out) {
   const auto cols = sim::trajectory_columns();
+  // %.10g (as printf), formatted in place: the file has ~100 numbers per row.
+  std::array<char, 32> text{};
+  auto write_number = [&](double value) {
+    const auto r = std::to_chars(text.data(), text.data() + text.size(), value,
+                                 std::chars_format::general, 10);
+    out.write(text.data(), r.ptr - text.data());
+  };
   for (std::size_t k = 0; k < cols.size(); ++k) {
     out << cols[k].name << " [" << cols[k].written_unit << "]";
     out << (k == 0 ? ",phase," : (k + 1 < cols.size() ? "," : "\n"));
@@ -99,7 +108,7 @@ void write_trajectory_csv(const sim::Trajectory& trajectory, std::ostream& out) 
     const auto& row = trajectory.rows[i];
     for (std::size_t k = 0; k < row.size(); ++k) {
       const double value = cols[k].written(row[k]);
-      if (std::isfinite(value)) out << fmt::format("{:.10g}", value);
+      if (std::isfinite(value)) write_number(value);
       if (k == 0) out << "," << trajectory.phase_names.at(trajectory.phase_of_row[i]);
       out << (k + 1 < row.size() ? "," : "\n");
     }
