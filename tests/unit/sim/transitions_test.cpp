@@ -38,13 +38,13 @@ TEST(Transitions, JettisoningTheTankOfACrossFedEngineStopsIt) {
   burn.name = "burn";
   burn.ignite = {"core_engine"};
   apply_transitions(veh, burn, 0.0, ds);
-  EXPECT_TRUE(is_burning(veh, ds, engine));
+  EXPECT_TRUE(ds.burning(veh, engine));
   PhaseConfig separation;
   separation.name = "separation";
   separation.jettison = {"booster"};
   apply_transitions(veh, separation, 10.0, ds);
   EXPECT_TRUE(ds.cut_off(engine));
-  EXPECT_FALSE(is_burning(veh, ds, engine));
+  EXPECT_FALSE(ds.burning(veh, engine));
 }
 
 TEST(Transitions, AnEngineFedFromAJettisonedTankCannotBeIgnited) {

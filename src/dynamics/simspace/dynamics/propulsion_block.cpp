@@ -39,14 +39,9 @@ void PropulsionBlock::do_evaluate(double t_s, flow::Workspace& ws) const {
   double thrust = 0.0;
   double flow = 0.0;
   for (std::size_t i = 0; i < vehicle_.motor_count(); ++i) {
+    if (!ds.burning(vehicle_, i)) continue;
     const double t_ign = ds.ignition_time_s(i);
     const std::size_t tank = vehicle_.motor_tank(i);
-    // A motor burns while its stage and its tank (stage `tank`'s, which a cross-fed engine
-    // shares) are on the vehicle.
-    if (std::isnan(t_ign) || ds.cut_off(i) || !ds.attached().stage(vehicle_.motor_stage(i)) ||
-        !ds.attached().stage(tank)) {
-      continue;
-    }
     // Depletion is an event of the run (located, then the motor is cut off), so within a step
     // the motor burns on as if a trace of propellant were left: no step sees the thrust vanish
     // part-way.

@@ -1,5 +1,6 @@
 #include "simspace/flow/discrete_state.hpp"
 
+#include <cmath>
 #include <limits>
 
 namespace simspace::flow {
@@ -35,6 +36,11 @@ void DiscreteState::begin_phase(std::size_t phase, double t_s, const Mat3& dcm_b
   phase_start_s_ = t_s;
   dcm_at_phase_start_ = dcm_body_from_eci;
   ++version_;
+}
+
+bool DiscreteState::burning(const vehicle::Vehicle& vehicle, std::size_t i) const {
+  return !std::isnan(ignition_time_s(i)) && !cut_off(i) &&
+         attached_.stage(vehicle.motor_stage(i)) && attached_.stage(vehicle.motor_tank(i));
 }
 
 }  // namespace simspace::flow

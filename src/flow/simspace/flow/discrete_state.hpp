@@ -24,6 +24,10 @@ class DiscreteState {
   double ignition_time_s(std::size_t i) const { return ignition_time_s_.at(i); }
   /// Whether motor `i` has been shut down (cut off or burnt out) since its last ignition.
   bool cut_off(std::size_t i) const { return cut_off_.at(i) != 0; }
+  /// Whether motor `i` of `vehicle` (the vehicle this state was built for) burns: ignited, not
+  /// shut down, and both its stage and the stage of its tank (the tank of stage k is tank k;
+  /// a cross-fed engine draws on another stage's) attached.
+  bool burning(const vehicle::Vehicle& vehicle, std::size_t i) const;
   std::size_t phase() const noexcept { return phase_; }
   double phase_start_s() const noexcept { return phase_start_s_; }
   const Mat3& dcm_body_from_eci_at_phase_start() const noexcept { return dcm_at_phase_start_; }

@@ -102,11 +102,6 @@ std::string phase_key(const PhaseConfig& phase, const char* what) {
   return "phases." + phase.name + "." + what;
 }
 
-bool is_burning(const vehicle::Vehicle& veh, const DiscreteState& ds, std::size_t i) {
-  return !std::isnan(ds.ignition_time_s(i)) && !ds.cut_off(i) &&
-         ds.attached().stage(veh.motor_stage(i)) && ds.attached().stage(veh.motor_tank(i));
-}
-
 PhaseEvents make_phase_events(FlightSystem& system, const PhaseConfig& phase,
                               const DiscreteState& ds) {
   using K = EndCondition::Kind;
@@ -121,7 +116,7 @@ PhaseEvents make_phase_events(FlightSystem& system, const PhaseConfig& phase,
       out.scheduled.push_back({origin_s + c.value, tag});
     } else if (c.kind == K::burnout) {
       const std::size_t i = veh.motor_index(c.motor);
-      if (!is_burning(veh, ds, i)) {
+      if (!ds.burning(veh, i)) {
         throw InputError(phase_key(phase, "end.burnout"),
                          "motor '" + c.motor + "' is not burning in this phase");
       }
@@ -136,7 +131,7 @@ PhaseEvents make_phase_events(FlightSystem& system, const PhaseConfig& phase,
   // Every other burning motor's burnout is located too: it is a discontinuity of the
   // right-hand side, and the integration restarts there.
   for (std::size_t i = 0; i < veh.motor_count(); ++i) {
-    if (is_burning(veh, ds, i) && !burnout_is_phase_end[i]) {
+    if (ds.burning(veh, i) && !burnout_is_phase_end[i]) {
       add_burnout(model, ds, i, {EventKind::burnout, false, burnout_name(veh, i), -1}, out);
     }
   }

@@ -42,10 +42,6 @@ struct PhaseEvents {
 PhaseEvents make_phase_events(FlightSystem& system, const PhaseConfig& phase,
                               const DiscreteState& ds);
 
-/// Whether motor `i` is ignited, not shut down, on an attached stage and fed from an attached
-/// tank (the tank of stage k is tank k).
-bool is_burning(const vehicle::Vehicle& vehicle, const DiscreteState& ds, std::size_t i);
-
 /// "phases.<name>.<what>", the key of an error about a phase.
 std::string phase_key(const PhaseConfig& phase, const char* what);
 

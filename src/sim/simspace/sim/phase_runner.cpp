@@ -78,7 +78,7 @@ void PhaseRunner::shut_down_empty_tanks(const VecX& x) {
   const vehicle::Vehicle& veh = *model_.mission().vehicle;
   const int propellant = model_.layout().propellant;
   for (std::size_t i = 0; i < veh.motor_count(); ++i) {
-    if (is_burning(veh, ds_, i) && !veh.motor(i).is_solid() &&
+    if (ds_.burning(veh, i) && !veh.motor(i).is_solid() &&
         x[propellant + static_cast<int>(veh.motor_tank(i))] <= 0.0) {
       ds_.shut_down(i);
     }
