@@ -355,6 +355,7 @@ MissionBuild build_mission_parts(const ConfigNode& root, SharedModels* shared) {
   const SimulationSection simulation =
       read_simulation(section_or_absent(root, "simulation", absent));
   m->simulation = simulation.config;
+  build.default_integrator = simulation.integrator;
 
   const ConfigNode& phases = root.at("phases", "the list of phases");
   if (!phases.is_sequence() || phases.size() == 0) {
@@ -377,9 +378,7 @@ MissionBuild build_mission_parts(const ConfigNode& root, SharedModels* shared) {
 
 sim::PhaseConfig rebuild_phase(const ConfigNode& root, const MissionBuild& build,
                                std::size_t index) {
-  const ConfigNode absent = ConfigNode::make_null(root.where());
-  const SimulationSection simulation =
-      read_simulation(section_or_absent(root, "simulation", absent));
+  const SimulationSection simulation{build.mission->simulation, build.default_integrator};
   const ConfigNode& phases = root.at("phases");
   const PhaseContext ctx{build.models, build.mission->launch, simulation,
                          root.find("phase_defaults")};

@@ -33,6 +33,8 @@ std::shared_ptr<sim::MissionConfig> build_mission(const ConfigNode& root,
 struct MissionBuild {
   std::shared_ptr<sim::MissionConfig> mission;
   VehicleModels models;
+  /// The `simulation:` section's integrator, which a phase without its own takes.
+  sim::IntegratorConfig default_integrator;
 };
 
 /// build_mission, keeping the vehicle's models.

@@ -415,11 +415,16 @@ std::shared_ptr<MissionProblem> load_mission_problem(const ConfigNode& root,
     p->keys.push_back(key);
   }
 
-  // The phases of the mission, for `at:` and `phases:` (built once with the initial values:
-  // this also checks that every design key is one the mission reads).
+  // The design keys as handles on the mission; the phases of the mission, for `at:` and
+  // `phases:`, from its build with the initial values (which also checks that every design key
+  // is one the mission reads, and leaves the first evaluation nothing to build).
+  std::vector<std::string> keys;
+  for (const MissionKeyVariable& k : p->keys) keys.push_back(k.key);
+  p->parameters = std::make_shared<MissionParameters>(p->mission_tree, std::move(keys),
+                                                      problem_file.string(), p->shared);
   std::vector<double> initial;
   for (const trajopt::DesignVariable& v : p->nlp.variables) initial.push_back(v.initial);
-  const std::shared_ptr<sim::MissionConfig> mission = build_with_values(*p, initial);
+  const std::shared_ptr<const sim::MissionConfig> mission = p->parameters->apply(initial);
   std::set<std::string> phases;
   for (const auto& phase : mission->phases) phases.insert(phase.name);
 
@@ -430,10 +435,6 @@ std::shared_ptr<MissionProblem> load_mission_problem(const ConfigNode& root,
   }
   read_solver(root.find("solver"), p->options);
 
-  std::vector<std::string> keys;
-  for (const MissionKeyVariable& k : p->keys) keys.push_back(k.key);
-  p->parameters = std::make_shared<MissionParameters>(p->mission_tree, std::move(keys),
-                                                      problem_file.string(), p->shared);
   MissionParameters* parameters = p->parameters.get();
   p->nlp.simulate = [parameters](const std::vector<double>& values) {
     const sim::FlightModel model(parameters->apply(values));
@@ -591,8 +592,7 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
   j["inequality_multipliers"] = std::vector<double>(r.nlp.inequality_multipliers.data(),
                                                     r.nlp.inequality_multipliers.data() +
                                                         r.nlp.inequality_multipliers.size());
-  const std::shared_ptr<sim::MissionConfig> m = build_with_values(p, r.values_si);
-  j["optimum_run"] = run_summary(*m, r.run);
+  j["optimum_run"] = run_summary(*p.parameters->apply(r.values_si), r.run);
   std::ofstream out(dir / "summary.json");
   out << j.dump(2) << "\n";
   return j;
