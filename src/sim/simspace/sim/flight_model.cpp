@@ -30,6 +30,8 @@ FlightModel::FlightModel(std::shared_ptr<const MissionConfig> mission)
   if (!mission_->vehicle) throw InputError("vehicle", "the mission has no vehicle");
   if (!mission_->environment.gravity) throw InputError("environment.gravity", "missing");
   motion_ = make_motion_model(mission_->simulation.dof);
+  earth_rotation_ = {mission_->environment.rotation_rate_rad_s,
+                     mission_->environment.rotation_angle_at_epoch_rad};
   const int tanks = std::max(static_cast<int>(mission_->vehicle->tank_count()), 1);
   // The derivatives are declared last: FlightSystem checks them as one contiguous range.
   vars_ = dynamics::declare_flight_variables(registry_, tanks);
@@ -48,11 +50,6 @@ FlightModel::FlightModel(std::shared_ptr<const MissionConfig> mission)
                            math::dcm_ecef_from_eci(rotation_angle_rad(0.0));
 }
 
-double FlightModel::rotation_angle_rad(double t_s) const {
-  const auto& e = mission_->environment;
-  return math::earth_rotation_angle_rad(t_s, e.rotation_rate_rad_s, e.rotation_angle_at_epoch_rad);
-}
-
 // ---------------------------------------------------------------------------------------------
 
 PhaseComputation::PhaseComputation(const FlightModel& model, const PhaseConfig& phase,
@@ -68,9 +65,7 @@ PhaseComputation::PhaseComputation(const FlightModel& model, const PhaseConfig& 
   const PhaseSetup setup{model, phase,
                          std::make_shared<const vehicle::AttachedMassModel>(veh, discrete.attached())};
   auto add = [this](std::unique_ptr<Block> block) { blocks_.push_back(std::move(block)); };
-  add(std::make_unique<dynamics::EarthPositionBlock>(
-      v, dynamics::EarthRotation{env.rotation_rate_rad_s, env.rotation_angle_at_epoch_rad},
-      env.shape));
+  add(std::make_unique<dynamics::EarthPositionBlock>(v, model.earth_rotation(), env.shape));
   add(std::make_unique<dynamics::AtmosphereBlock>(v, env.atmosphere));
   add(std::make_unique<dynamics::WindBlock>(v, env.wind));
   add(std::make_unique<dynamics::AirDataBlock>(v));

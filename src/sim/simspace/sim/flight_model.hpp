@@ -8,6 +8,7 @@
 
 #include "simspace/math/types.hpp"
 #include "simspace/ode/system.hpp"
+#include "simspace/dynamics/earth_position_block.hpp"
 #include "simspace/dynamics/flight_variables.hpp"
 #include "simspace/flow/block.hpp"
 #include "simspace/flow/discrete_state.hpp"
@@ -46,8 +47,10 @@ class FlightModel {
   const std::vector<VarId>& initially_known() const noexcept { return initially_known_; }
   /// ECI -> launch-inertial DCM (launch-site NED at t = 0, frozen in inertial space).
   const Mat3& dcm_launch_i_from_eci() const noexcept { return dcm_launch_i_from_eci_; }
+  /// The earth's rotation (environment.rotation_rate, rotation_angle_at_epoch).
+  const dynamics::EarthRotation& earth_rotation() const noexcept { return earth_rotation_; }
   /// Earth rotation angle at mission time t [rad].
-  double rotation_angle_rad(double t_s) const;
+  double rotation_angle_rad(double t_s) const { return earth_rotation_.angle_rad(t_s); }
 
  private:
   std::shared_ptr<const MissionConfig> mission_;
@@ -58,6 +61,7 @@ class FlightModel {
   std::vector<StateSlot> slots_;
   std::vector<VarId> initially_known_;
   Mat3 dcm_launch_i_from_eci_ = Mat3::Identity();
+  dynamics::EarthRotation earth_rotation_;
 };
 
 /// The blocks of one phase and their order (computed once, at phase start).
