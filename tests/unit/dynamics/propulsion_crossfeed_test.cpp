@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "block_fixture.hpp"
+#include "cross_fed_vehicle.hpp"
 #include "simspace/dynamics/mass_properties_block.hpp"
 #include "simspace/dynamics/propulsion_block.hpp"
 
@@ -14,25 +15,7 @@ namespace simspace::dynamics {
 namespace {
 
 TEST(PropulsionBlock, AnEngineDoesNotBurnTheTankOfAJettisonedStage) {
-  // A core stage without propellant of its own, fed by the booster.
-  vehicle::StageConfig core{"core", {1000.0, Vec3::Zero(), Mat3::Zero()},
-                            {0.0, Vec3::Zero(), Mat3::Zero()}, {}};
-  vehicle::LiquidMotorConfig engine;
-  engine.name = "core_engine";
-  engine.vacuum_thrust_N = 1.0e5;
-  engine.vacuum_isp_s = 300.0;
-  engine.thrust_point_body_m = Vec3(-5.0, 0.0, 0.0);
-  engine.tank = "booster";  // fed from the booster (cross-feed)
-  core.motors.emplace_back(engine);
-  vehicle::StageConfig booster{"booster", {500.0, Vec3(1.0, 2.0, 0.0), Mat3::Zero()},
-                               {3000.0, Vec3(1.0, 2.0, 0.0), Mat3::Zero()}, {}};
-  vehicle::LiquidMotorConfig booster_engine = engine;
-  booster_engine.name = "booster_engine";
-  booster_engine.tank = "";
-  booster.motors.emplace_back(booster_engine);
-  vehicle::VehicleConfig config;
-  config.stages = {core, booster};
-  const vehicle::Vehicle vehicle(config);
+  const vehicle::Vehicle vehicle = simspace::testing::cross_fed_vehicle();
 
   flow::DiscreteState ds(vehicle);
   ds.ignite(vehicle.motor_index("core_engine"), 0.0);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "cross_fed_vehicle.hpp"
 #include "simspace/core/error.hpp"
 #include "simspace/sim/phase_events.hpp"
 #include "simspace/sim/phase_runner.hpp"
@@ -12,23 +13,7 @@
 namespace simspace::sim {
 namespace {
 
-/// A core stage with no propellant of its own whose engine is fed from the booster's tank.
-vehicle::Vehicle cross_fed_vehicle() {
-  vehicle::StageConfig core{"core", {1000.0, Vec3::Zero(), Mat3::Zero()},
-                            {0.0, Vec3::Zero(), Mat3::Zero()}, {}};
-  vehicle::LiquidMotorConfig engine;
-  engine.name = "core_engine";
-  engine.vacuum_thrust_N = 1.0e5;
-  engine.vacuum_isp_s = 300.0;
-  engine.thrust_point_body_m = Vec3(-5.0, 0.0, 0.0);
-  engine.tank = "booster";
-  core.motors.emplace_back(engine);
-  vehicle::StageConfig booster{"booster", {500.0, Vec3::Zero(), Mat3::Zero()},
-                               {3000.0, Vec3::Zero(), Mat3::Zero()}, {}};
-  vehicle::VehicleConfig config;
-  config.stages = {core, booster};
-  return vehicle::Vehicle(config);
-}
+using testing::cross_fed_vehicle;
 
 TEST(Transitions, JettisoningTheTankOfACrossFedEngineStopsIt) {
   const vehicle::Vehicle veh = cross_fed_vehicle();
