@@ -114,6 +114,14 @@ void print_mission_result(const trajopt::MissionNlpResult& r, const nlohmann::js
     fmt::print("  {:<24} {:>16.8g} {} {}\n", c["name"].get<std::string>(), shown,
                c["unit"].get<std::string>(), c["met"].get<bool>() ? "(met)" : "(NOT met)");
   }
+  if (r.step_study_simulations > 0) {
+    fmt::print("difference steps from a step study of {} runs:", r.step_study_simulations);
+    for (const auto& v : j["design_variables"]) {
+      fmt::print(" {} {:.3g} {};", v["name"].get<std::string>(),
+                 v["difference_step"].get<double>(), v["unit"].get<std::string>());
+    }
+    fmt::print("\n");
+  }
   fmt::print("{} runs, {:.2f} s wall time\n", r.simulations, r.wall_time_s);
   fmt::print("outputs: {}\n", (dir / "mission.yaml").string());
   for (const char* file : {"history.csv", "summary.json", "trajectory.csv"}) {

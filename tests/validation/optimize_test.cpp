@@ -83,7 +83,9 @@ TEST(OptimizeFlatEarth, NloptSlsqpAgreesWithTheMethodOfMultipliers) {
     const int cost = s.result.iterations[k].simulations - s.result.iterations[k - 1].simulations;
     EXPECT_GE(cost, 5) << "iterate " << k;
   }
-  EXPECT_LE(s.result.simulations, 6 * iterates + 1);
+  // The step study's runs (7 per variable, once, before the first iterate) come on top.
+  EXPECT_EQ(s.result.step_study_simulations, 14);
+  EXPECT_LE(s.result.simulations - s.result.step_study_simulations, 6 * iterates + 1);
 }
 
 TEST(OptimizeFlatEarth, FreePitchProgrammeConvergesToTheLinearTangentLaw) {
@@ -173,6 +175,25 @@ TEST(OptimizeSlv3, MaximumPayloadTo400KmUnderTheDynamicPressureLimit) {
               final_value(six, "perigee_altitude") / 1e3, final_value(six, "apogee_altitude") / 1e3,
               q6 / 1e3);
   fs::remove_all(dir);
+}
+
+// The runs of a gradient fly together on threads, each with its own copy of the mission; the
+// cache answers the solver in its own order, so the solve is the same bit for bit.
+TEST(OptimizeSlv3, ThreadsChangeNothingButTheWallTime) {
+  const auto p = load_optimize_problem("slv3_max_payload.yaml");
+  trajopt::MissionNlpOptions one = p->options;
+  one.threads = 1;
+  trajopt::MissionNlpOptions two = p->options;
+  two.threads = 2;
+  const trajopt::MissionNlpResult a = trajopt::solve_mission_nlp(p->nlp, one);
+  const trajopt::MissionNlpResult b = trajopt::solve_mission_nlp(p->nlp, two);
+  EXPECT_EQ(a.simulations, b.simulations);
+  ASSERT_EQ(a.iterations.size(), b.iterations.size());
+  for (std::size_t k = 0; k < a.iterations.size(); ++k) {
+    EXPECT_EQ(a.iterations[k].point.values_si, b.iterations[k].point.values_si) << k;
+    EXPECT_EQ(a.iterations[k].simulations, b.iterations[k].simulations) << k;
+  }
+  EXPECT_EQ(a.values_si, b.values_si);
 }
 
 // The paper's method on the same problem: the method of multipliers (eq. 60) with the BFGS

@@ -131,7 +131,9 @@ TEST(FiniteDifference, JacobianProbesTheGradientsPointsAndMatchesTheAnalyticOne)
     double tol;
   };
   const VecX upper_at_x = x;  // x on its upper bound: backward or one-sided probes
-  for (const Case& k : {Case{{.forward = true}, 2e-5}, Case{{.forward = false}, k_fd_tol * 300.0}}) {
+  DifferenceScheme forward;
+  forward.forward = true;
+  for (const Case& k : {Case{forward, 2e-5}, Case{DifferenceScheme{}, k_fd_tol * 300.0}}) {
     for (const VecX& upper : {free_upper(), upper_at_x}) {
       gradient_points.clear();
       jacobian_points.clear();

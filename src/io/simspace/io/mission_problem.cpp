@@ -322,6 +322,19 @@ void read_constraint(const ConfigNode& node, std::size_t index, MissionProblem& 
   p.nlp.path.push_back(c);
 }
 
+/// `difference_step`: `study` (the default: each variable's step from a step study at the
+/// initial point, nlp/step_study.hpp) or a relative step > 0 for every variable.
+void read_difference_step(const ConfigNode* node, trajopt::MissionNlpOptions& o) {
+  o.study_difference_steps = true;
+  if (node == nullptr) return;
+  if (node->is_scalar() && node->as_string() == "study") return;
+  o.study_difference_steps = false;
+  o.inner.differences.relative_step = node->as_double();
+  if (!(o.inner.differences.relative_step > 0.0) || !std::isfinite(o.inner.differences.relative_step)) {
+    throw InputError(node->where(), "expected `study` or a relative step > 0");
+  }
+}
+
 void read_solver(const ConfigNode* node, trajopt::MissionNlpOptions& o) {
   if (node == nullptr) return;
   o.method = node->get_or("method", o.method.c_str());
@@ -345,10 +358,10 @@ void read_solver(const ConfigNode* node, trajopt::MissionNlpOptions& o) {
   if (const ConfigNode* d = node->find("differences")) {
     o.inner.differences.forward = d->as_one_of({"central", "forward"}) == "forward";
   }
-  o.inner.differences.relative_step =
-      node->get_or("difference_step", o.inner.differences.relative_step);
-  if (o.inner.differences.relative_step < 0.0) {
-    throw InputError(node->at("difference_step").where(), "expected a relative step >= 0");
+  read_difference_step(node->find("difference_step"), o);
+  o.threads = node->get_or("threads", o.threads);
+  if (o.threads < 0) {
+    throw InputError(node->at("threads").where(), "expected a thread count >= 0 (0: all)");
   }
   if (o.multipliers.max_outer < 1 || o.max_simulations < 1 || o.inner.max_evaluations < 1) {
     throw InputError(node->where(), "iteration and run budgets must be >= 1");
@@ -439,6 +452,18 @@ std::shared_ptr<MissionProblem> load_mission_problem(const ConfigNode& root,
   p->nlp.simulate = [parameters](const std::vector<double>& values) {
     const sim::FlightModel model(parameters->apply(values));
     return sim::run_mission(model);
+  };
+  // Another thread's simulation: its own handles on its own copy of the tree, sharing only
+  // the read-only models (the US76 grid is built once, under call_once).
+  p->nlp.make_simulation = [p = p.get()]() -> trajopt::MissionSimulation {
+    std::vector<std::string> own_keys;
+    for (const MissionKeyVariable& k : p->keys) own_keys.push_back(k.key);
+    auto own = std::make_shared<MissionParameters>(p->mission_tree, std::move(own_keys),
+                                                   p->problem_file.string(), p->shared);
+    return [own](const std::vector<double>& values) {
+      const sim::FlightModel model(own->apply(values));
+      return sim::run_mission(model);
+    };
   };
   trajopt::validate(p->nlp);
   return p;
@@ -547,9 +572,11 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
                     {"initial", to_display(v.initial, d)},
                     {"optimum", to_display(r.values_si[i], d)},
                     {"lower", to_display(v.lower, d)},
-                    {"upper", to_display(v.upper, d)}});
+                    {"upper", to_display(v.upper, d)},
+                    {"difference_step", to_display(r.difference_steps_si.at(i), d)}});
   }
   j["design_variables"] = vars;
+  j["step_study_runs"] = r.step_study_simulations;
   const trajopt::MissionObjective& o = p.nlp.objective;
   j["objective"] = {
       {"sense", o.maximise ? "maximise" : "minimise"},

@@ -2,6 +2,10 @@
 /// Finite-difference derivatives for the NLP solvers (the trajectory objective has no
 /// analytic gradient).
 
+#include <functional>
+#include <span>
+#include <vector>
+
 #include "simspace/nlp/nlp_problem.hpp"
 
 namespace simspace::nlp {
@@ -24,7 +28,23 @@ struct DifferenceScheme {
   /// right for f exact to round-off. For a function with relative noise e (a simulation with
   /// adaptive steps) the balanced steps are e^(1/3) and e^(1/2).
   double relative_step = 0.0;
+  /// Absolute steps h_i, one per variable, in the units of x (chosen by a step study,
+  /// step_study.hpp); when set they replace `relative_step`. Empty: the relative rule.
+  std::vector<double> steps;
+  /// Called with every point a gradient or Jacobian is about to evaluate (not x itself),
+  /// before the first of them, so that a caller can evaluate them together (on threads) and
+  /// answer the calls from a cache. May be empty.
+  std::function<void(std::span<const VecX> points)> prefetch;
 };
+
+/// The step |h_i| that `scheme` uses for a variable at x_i, before the bounds choose its side.
+double difference_step(double x_i, const DifferenceScheme& scheme);
+
+/// The points x + h_i e_i (and x + 2 h_i e_i, or x - h_i e_i) at which
+/// finite_difference_gradient and finite_difference_jacobian evaluate with `scheme`, in the
+/// order they evaluate them.
+std::vector<VecX> difference_points(const VecX& x, const VecX& lower, const VecX& upper,
+                                    const DifferenceScheme& scheme);
 
 /// As above with a chosen scheme. Forward: (f(x + h) - f(x)) / h, first-order accurate,
 /// backwards where x_i + h leaves the box. Uses n (forward) or 2n (central) evaluations.

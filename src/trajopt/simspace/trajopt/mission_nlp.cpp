@@ -7,12 +7,19 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <atomic>
+#include <exception>
 #include <list>
+#include <optional>
 #include <set>
+#include <span>
+#include <thread>
 #include <utility>
 
 #include "simspace/core/error.hpp"
+#include "simspace/nlp/finite_difference.hpp"
 #include "simspace/nlp/nlopt_adapter.hpp"
+#include "simspace/nlp/step_study.hpp"
 #include "simspace/nlp/unconstrained.hpp"
 #include "simspace/sim/trajectory.hpp"
 
@@ -107,10 +114,13 @@ struct Point {
 
 /// Evaluates the problem, with a cache of the most recent points so that I(x), h(x) and g(x)
 /// at the same x cost one run, also when a solver asks for the objective's gradient and then
-/// for the constraints' Jacobians at the same difference points (NLopt does).
+/// for the constraints' Jacobians at the same difference points (NLopt does). The points of
+/// a gradient can be flown together on threads first (`prefetch`), each thread with its own
+/// simulation; the cache then answers the solver's calls in its order, so the result and
+/// the run numbering do not depend on the thread count.
 class Evaluator {
  public:
-  explicit Evaluator(const MissionNlp& problem)
+  Evaluator(const MissionNlp& problem, int threads)
       : problem_(problem), capacity_(2 * problem.variables.size() + 3) {
     for (const DesignVariable& v : problem.variables) {
       scale_.push_back(v.scale > 0.0 ? v.scale : default_scale(v));
@@ -118,8 +128,10 @@ class Evaluator {
     for (std::size_t k = 0; k < problem.terminal.size(); ++k) {
       (problem.terminal[k].sense == ConstraintSense::equal ? equal_ : unequal_).push_back(k);
     }
+    const unsigned hardware = std::max(1U, std::thread::hardware_concurrency());
+    threads_ = problem.make_simulation ? (threads > 0 ? static_cast<unsigned>(threads) : hardware)
+                                       : 1U;
   }
-
   std::vector<double> to_si(const VecX& x) const {
     std::vector<double> v(scale_.size());
     for (std::size_t i = 0; i < v.size(); ++i) {
@@ -150,19 +162,32 @@ class Evaluator {
         return cache_.front().second;
       }
     }
-    Point p = compute(to_si(x));
-    if (cache_.size() >= capacity_) {
-      cache_.pop_back();
-    }
-    cache_.emplace_front(x, std::move(p));
+    insert(x, compute(problem_.simulate, to_si(x)));
     return cache_.front().second;
   }
 
-  Point compute(const std::vector<double>& values) {
+  /// Flies the points not yet cached together, on up to `threads` threads, and caches them in
+  /// the given order (at most `capacity` of them: a longer list is cut).
+  void prefetch(std::span<const VecX> points) {
+    std::vector<const VecX*> todo;
+    for (const VecX& x : points) {
+      const bool known = cached(x) || std::any_of(todo.begin(), todo.end(),
+                                                  [&](const VecX* t) { return *t == x; });
+      if (!known && todo.size() < capacity_) todo.push_back(&x);
+    }
+    if (threads_ < 2 || todo.size() < 2) return;  // the calls themselves will fly them
+    std::vector<std::optional<Point>> done(todo.size());
+    std::vector<std::exception_ptr> failed(todo.size());
+    fly_together(todo, done, failed);
+    for (std::size_t k = 0; k < todo.size(); ++k) {
+      if (failed[k]) continue;  // the solver's own call flies it again and sees the error
+      insert(*todo[k], std::move(*done[k]));
+    }
+  }
+
+  Point compute(const MissionSimulation& simulate, const std::vector<double>& values) const {
     Point p;
-    p.run = problem_.simulate(values);
-    ++simulations_;
-    p.eval.simulation = simulations_;
+    p.run = simulate(values);
     p.eval.values_si = values;
     p.eval.stop = p.run.reason;
     const MissionObjective& o = problem_.objective;
@@ -212,6 +237,43 @@ class Evaluator {
   int simulations() const { return simulations_; }
 
  private:
+  bool cached(const VecX& x) const {
+    return std::any_of(cache_.begin(), cache_.end(), [&](const auto& e) {
+      return e.first.size() == x.size() && e.first == x;
+    });
+  }
+
+  /// Numbers the run and puts it first in the cache.
+  void insert(const VecX& x, Point p) {
+    p.eval.simulation = ++simulations_;
+    if (cache_.size() >= capacity_) {
+      cache_.pop_back();
+    }
+    cache_.emplace_front(x, std::move(p));
+  }
+
+  /// Flies todo[k] into done[k] (or its exception into failed[k]) on the threads, thread w
+  /// with simulation w (0: the problem's own, the others made once and kept).
+  void fly_together(const std::vector<const VecX*>& todo, std::vector<std::optional<Point>>& done,
+                    std::vector<std::exception_ptr>& failed) {
+    const std::size_t workers = std::min<std::size_t>(threads_, todo.size());
+    while (extra_.size() + 1 < workers) extra_.push_back(problem_.make_simulation());
+    std::atomic<std::size_t> next{0};
+    const auto work = [&](std::size_t w) {
+      const MissionSimulation& simulate = w == 0 ? problem_.simulate : extra_[w - 1];
+      for (std::size_t k = next++; k < todo.size(); k = next++) {
+        try {
+          done[k] = compute(simulate, to_si(*todo[k]));
+        } catch (...) {
+          failed[k] = std::current_exception();
+        }
+      }
+    };
+    std::vector<std::jthread> pool;
+    for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work, w);
+    work(0);
+  }
+
   const MissionNlp& problem_;
   std::vector<double> scale_;
   std::vector<std::size_t> equal_;
@@ -219,6 +281,8 @@ class Evaluator {
   std::size_t capacity_;
   std::list<std::pair<VecX, Point>> cache_;  ///< most recently used first
   int simulations_ = 0;
+  unsigned threads_ = 1;
+  std::vector<MissionSimulation> extra_;  ///< the simulations of threads 1, 2, ...
 };
 
 }  // namespace
@@ -315,15 +379,58 @@ double read_run_value(const sim::RunResult& run, const RunValue& value) {
 MissionEvaluation evaluate_mission(const MissionNlp& problem,
                                    const std::vector<double>& values_si) {
   validate(problem);
-  Evaluator e(problem);
-  return e.compute(values_si).eval;
+  Evaluator e(problem, 1);
+  MissionEvaluation eval = e.compute(problem.simulate, values_si).eval;
+  eval.simulation = 1;
+  return eval;
 }
+
+namespace {
+
+/// F = (I, h, g) scaled, the functions the solvers difference, stacked.
+VecX stacked_values(Evaluator& ev, const VecX& x) {
+  const Point& p = ev.at(x);
+  VecX f(1 + p.h.size() + p.g.size());
+  f << p.objective_scaled, p.h, p.g;
+  return f;
+}
+
+/// The difference scheme of the solve: the options' one, whose points fly together (on
+/// threads), with each variable's step from a step study at x0 when asked for.
+nlp::DifferenceScheme plan_differences(Evaluator& ev, const nlp::NlpProblem& nlp, const VecX& x0,
+                                       const MissionNlpOptions& options, MissionNlpResult& r) {
+  nlp::DifferenceScheme scheme = options.inner.differences;
+  scheme.prefetch = [&ev](std::span<const VecX> points) { ev.prefetch(points); };
+  if (options.study_difference_steps && scheme.steps.empty()) {
+    nlp::StepStudyOptions so;
+    so.prefetch = scheme.prefetch;
+    const int before = ev.simulations();
+    const nlp::StepStudyResult study = nlp::study_difference_steps(
+        [&ev](const VecX& x) { return stacked_values(ev, x); }, x0, stacked_values(ev, x0),
+        nlp::lower_bounds(nlp), nlp::upper_bounds(nlp), so);
+    r.step_study_simulations = ev.simulations() - before;
+    scheme.steps = study.steps;
+    // The study is of forward differences; a central difference balances truncation h^2
+    // against noise 1 / h, at about h_forward^(2/3) when the derivatives are of order one.
+    if (!scheme.forward) {
+      for (double& h : scheme.steps) h = std::pow(h, 2.0 / 3.0);
+    }
+  }
+  for (std::size_t i = 0; i < ev.scales().size(); ++i) {
+    const double x_i = x0[static_cast<Eigen::Index>(i)];
+    const double h = scheme.steps.empty() ? nlp::difference_step(x_i, scheme) : scheme.steps[i];
+    r.difference_steps_si.push_back(h * ev.scales()[i]);
+  }
+  return scheme;
+}
+
+}  // namespace
 
 MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOptions& options,
                                    const MissionProgress& progress) {
   validate(problem);
   const auto t0 = std::chrono::steady_clock::now();
-  Evaluator ev(problem);
+  Evaluator ev(problem, options.threads);
 
   nlp::NlpProblem nlp;
   nlp.n = static_cast<int>(problem.variables.size());
@@ -375,13 +482,15 @@ MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOp
     }
   };
   record(0, x0, nullptr);
+  nlp::UnconstrainedOptions inner_options = options.inner;
+  inner_options.differences = plan_differences(ev, nlp, x0, options, r);
 
   if (options.method == "multipliers") {
     nlp::MultiplierOptions mo = options.multipliers;
     mo.violation_tol = violation_tol;
     int outer = 0;
     mo.on_outer = [&](const nlp::OuterIterate& o, const VecX& x) { record(++outer, x, &o); };
-    nlp::UnconstrainedOptions io = options.inner;
+    nlp::UnconstrainedOptions io = inner_options;
     io.max_evaluations = std::min(io.max_evaluations, options.max_simulations);
     const std::unique_ptr<nlp::UnconstrainedMinimiser> inner =
         nlp::make_minimiser(options.minimiser, io, "solver.minimiser");
@@ -397,7 +506,7 @@ MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOp
       }
     };
     r.nlp = nlp::solve_with_nlopt(nlp, x0, options.method.substr(6), options.inner.x_tol,
-                             violation_tol, options.max_simulations, options.inner.differences,
+                             violation_tol, options.max_simulations, inner_options.differences,
                              on_gradient);
     if (r.nlp.x != last) {
       record(++iteration, r.nlp.x, nullptr);

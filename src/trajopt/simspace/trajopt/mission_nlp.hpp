@@ -107,6 +107,10 @@ struct MissionNlp {
   std::vector<TerminalConstraint> terminal;
   std::vector<PathConstraint> path;
   MissionSimulation simulate;
+  /// Makes another simulation, independent of `simulate` and of every other one made (its own
+  /// copy of whatever a run writes into), so that the runs of one gradient can fly on several
+  /// threads. Empty: every run is flown by `simulate`, on the calling thread.
+  std::function<MissionSimulation()> make_simulation;
 };
 
 /// How to solve it.
@@ -118,6 +122,13 @@ struct MissionNlpOptions {
   nlp::MultiplierOptions multipliers;   ///< outer loop; violation_tol is set from the tolerances
   nlp::UnconstrainedOptions inner;      ///< inner minimiser stopping tests
   int max_simulations = 20000;     ///< budget of runs (NLopt: maxeval)
+  /// Threads that fly the runs of one gradient (or step study) together, when the problem
+  /// can make simulations (MissionNlp::make_simulation): 0 one per hardware thread, 1 none.
+  /// The result does not depend on it.
+  int threads = 0;
+  /// Choose each variable's difference step by a step study at the initial point
+  /// (nlp/step_study.hpp) instead of inner.differences.relative_step.
+  bool study_difference_steps = false;
 };
 
 /// One simulated decision vector, as recorded in the history.
@@ -149,6 +160,10 @@ struct MissionNlpResult {
   nlp::NlpResult nlp;                          ///< the scaled NLP's result (multipliers etc.)
   std::vector<MissionIterate> iterations; ///< one per outer iteration
   int simulations = 0;                    ///< runs used
+  /// The difference step of each variable [SI] (from the step study, or the relative rule at
+  /// the initial point), and the runs the study used (0 without one).
+  std::vector<double> difference_steps_si;
+  int step_study_simulations = 0;
   double wall_time_s = 0.0;
 };
 
