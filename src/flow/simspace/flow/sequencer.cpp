@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <limits>
+#include <functional>
 #include <map>
+#include <mutex>
 #include <stdexcept>
 #include <string_view>
+#include <unordered_map>
+#include <utility>
 
 #include "simspace/core/error.hpp"
 
@@ -375,16 +379,95 @@ std::vector<BlockSignature> signatures(std::span<const Block* const> blocks,
   return out;
 }
 
-Sequence::Sequence(std::span<const Block* const> blocks, const VariableRegistry& registry,
-                   std::span<const VarId> initially_known)
-    : signatures_(flow::signatures(blocks, registry)),
-      variable_count_(registry.count()),
-      total_size_(registry.total_size()) {
+namespace {
+
+/// The cache key of a planning problem: every input of plan_sequence as integers (variable
+/// ids, with a hash of the registry's names and sizes; block names by hash) with the list
+/// lengths, so that equal keys mean equal problems.
+std::vector<std::size_t> plan_key(std::span<const Block* const> blocks,
+                                  const VariableRegistry& registry,
+                                  std::span<const VarId> initially_known) {
+  std::vector<std::size_t> key;
+  std::size_t names = registry.count();
+  for (const VariableInfo& v : registry) {
+    names = (names * 1099511628211ULL) ^ std::hash<std::string>{}(v.name) ^ v.size;
+  }
+  key.push_back(names);
+  key.push_back(blocks.size());
+  for (const Block* b : blocks) {
+    if (b == nullptr) return {};  // not cached: signatures() reports it
+    key.push_back(std::hash<std::string>{}(b->name()));
+    key.push_back(b->reads().size());
+    for (const VarId id : b->reads()) key.push_back(id.index);
+    key.push_back(b->writes().size());
+    for (const VarId id : b->writes()) key.push_back(id.index);
+  }
+  std::vector<std::size_t> known;
+  for (const VarId id : initially_known) known.push_back(id.index);
+  std::sort(known.begin(), known.end());
+  key.push_back(known.size());
+  key.insert(key.end(), known.begin(), known.end());
+  return key;
+}
+
+struct KeyHash {
+  std::size_t operator()(const std::vector<std::size_t>& key) const noexcept {
+    std::size_t h = key.size();
+    for (const std::size_t k : key) h = (h ^ k) * 1099511628211ULL;
+    return h;
+  }
+};
+
+/// Plans already made, shared by every Sequence of the process.
+class PlanCache {
+ public:
+  std::shared_ptr<const Sequence::Planned> find(const std::vector<std::size_t>& key) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = plans_.find(key);
+    return it == plans_.end() ? nullptr : it->second;
+  }
+  void insert(std::vector<std::size_t> key, std::shared_ptr<const Sequence::Planned> plan) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (plans_.size() >= k_capacity) plans_.clear();  // a bound, not an eviction policy
+    plans_.emplace(std::move(key), std::move(plan));
+  }
+
+ private:
+  static constexpr std::size_t k_capacity = 1024;  // phases of many different missions
+  std::mutex mutex_;
+  std::unordered_map<std::vector<std::size_t>, std::shared_ptr<const Sequence::Planned>, KeyHash>
+      plans_;
+};
+
+PlanCache& plan_cache() {
+  static PlanCache cache;
+  return cache;
+}
+
+std::shared_ptr<const Sequence::Planned> make_plan(std::span<const Block* const> blocks,
+                                                   const VariableRegistry& registry,
+                                                   std::span<const VarId> initially_known) {
+  auto planned = std::make_shared<Sequence::Planned>();
+  planned->signatures = signatures(blocks, registry);
   std::set<std::string> known;
   for (const VarId id : initially_known) known.insert(registry.name(id));
-  plan_ = plan_sequence(signatures_, known);
-  ordered_.reserve(plan_.block_order.size());
-  for (const std::size_t b : plan_.block_order) ordered_.push_back(blocks[b]);
+  planned->plan = plan_sequence(planned->signatures, known);
+  return planned;
+}
+
+}  // namespace
+
+Sequence::Sequence(std::span<const Block* const> blocks, const VariableRegistry& registry,
+                   std::span<const VarId> initially_known)
+    : variable_count_(registry.count()), total_size_(registry.total_size()) {
+  std::vector<std::size_t> key = plan_key(blocks, registry, initially_known);
+  if (!key.empty()) planned_ = plan_cache().find(key);
+  if (!planned_) {
+    planned_ = make_plan(blocks, registry, initially_known);
+    if (!key.empty()) plan_cache().insert(std::move(key), planned_);
+  }
+  ordered_.reserve(planned_->plan.block_order.size());
+  for (const std::size_t b : planned_->plan.block_order) ordered_.push_back(blocks[b]);
 }
 
 void Sequence::run(double t_s, Workspace& ws) const {

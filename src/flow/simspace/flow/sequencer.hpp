@@ -9,6 +9,7 @@
 /// virtual calls over one array of doubles.
 
 #include <cstddef>
+#include <memory>
 #include <set>
 #include <span>
 #include <string>
@@ -69,7 +70,11 @@ std::vector<BlockSignature> signatures(std::span<const Block* const> blocks,
                                        const VariableRegistry& registry);
 
 /// Blocks ordered for running: built once (per phase) from Block objects and their registry,
-/// then run(t, ws) evaluates them in plan order with no allocation and no lookups.
+/// then run(t, ws) evaluates them in plan order with no allocation and no lookups. A plan is
+/// a pure function of the blocks' names and declarations, the registry's variable names and
+/// I_0, so plans are kept in a process-wide cache (thread-safe, bounded) keyed on exactly
+/// these: the runs of an optimisation or a Monte Carlo campaign, which fly the same phases
+/// over and over, plan each phase once.
 /// The blocks are not owned and must outlive the Sequence.
 class Sequence {
  public:
@@ -85,15 +90,20 @@ class Sequence {
   /// The blocks in evaluation order.
   std::span<const Block* const> blocks() const noexcept { return ordered_; }
   /// The plan the order came from (indices refer to the constructor's `blocks`).
-  const SequencePlan& plan() const noexcept { return plan_; }
+  const SequencePlan& plan() const noexcept { return planned_->plan; }
   /// The signatures the plan was made from (same indexing as the constructor's `blocks`).
-  std::span<const BlockSignature> signatures() const noexcept { return signatures_; }
+  std::span<const BlockSignature> signatures() const noexcept { return planned_->signatures; }
   /// format_plan of this sequence.
-  std::string format() const { return format_plan(plan_, signatures_); }
+  std::string format() const { return format_plan(plan(), signatures()); }
+
+  /// A plan with the signatures it was made from, as the process-wide plan cache keeps it.
+  struct Planned {
+    std::vector<BlockSignature> signatures;
+    SequencePlan plan;
+  };
 
  private:
-  std::vector<BlockSignature> signatures_;
-  SequencePlan plan_;
+  std::shared_ptr<const Planned> planned_;
   std::vector<const Block*> ordered_;
   std::size_t variable_count_ = 0;
   std::size_t total_size_ = 0;

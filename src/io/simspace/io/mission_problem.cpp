@@ -448,21 +448,27 @@ std::shared_ptr<MissionProblem> load_mission_problem(const ConfigNode& root,
   }
   read_solver(root.find("solver"), p->options);
 
+  // The runs keep, between their events, only the columns the path constraints read.
+  sim::RunOptions run_options;
+  run_options.grid_columns.emplace();
+  for (const trajopt::PathConstraint& c : p->nlp.path) {
+    run_options.grid_columns->push_back(sim::column_index(c.column));
+  }
   MissionParameters* parameters = p->parameters.get();
-  p->nlp.simulate = [parameters](const std::vector<double>& values) {
+  p->nlp.simulate = [parameters, run_options](const std::vector<double>& values) {
     const sim::FlightModel model(parameters->apply(values));
-    return sim::run_mission(model);
+    return sim::run_mission(model, run_options);
   };
   // Another thread's simulation: its own handles on its own copy of the tree, sharing only
   // the read-only models (the US76 grid is built once, under call_once).
-  p->nlp.make_simulation = [p = p.get()]() -> trajopt::MissionSimulation {
+  p->nlp.make_simulation = [p = p.get(), run_options]() -> trajopt::MissionSimulation {
     std::vector<std::string> own_keys;
     for (const MissionKeyVariable& k : p->keys) own_keys.push_back(k.key);
     auto own = std::make_shared<MissionParameters>(p->mission_tree, std::move(own_keys),
                                                    p->problem_file.string(), p->shared);
-    return [own](const std::vector<double>& values) {
+    return [own, run_options](const std::vector<double>& values) {
       const sim::FlightModel model(own->apply(values));
-      return sim::run_mission(model);
+      return sim::run_mission(model, run_options);
     };
   };
   trajopt::validate(p->nlp);
@@ -544,9 +550,13 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
       out << "\n";
     }
   }
+  // The optimiser's runs keep whole rows only at events; the optimum is flown once more for
+  // the written trajectory and summary.
+  const sim::FlightModel optimum_model(p.parameters->apply(r.values_si));
+  const sim::RunResult optimum_run = sim::run_mission(optimum_model);
   {
     std::ofstream out(dir / "trajectory.csv");
-    write_trajectory_csv(r.run.trajectory, out);
+    write_trajectory_csv(optimum_run.trajectory, out);
   }
 
   nlohmann::json j;
@@ -602,7 +612,7 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
   }
   for (std::size_t k = 0; k < p.nlp.path.size(); ++k) {
     const trajopt::PathConstraint& c = p.nlp.path[k];
-    const double extreme = trajopt::path_extreme(r.run, c);
+    const double extreme = trajopt::path_extreme(optimum_run, c);
     const double excess =
         c.sense == trajopt::ConstraintSense::at_most ? extreme - c.limit : c.limit - extreme;
     const std::string& col = c.column;
@@ -619,7 +629,7 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
   j["inequality_multipliers"] = std::vector<double>(r.nlp.inequality_multipliers.data(),
                                                     r.nlp.inequality_multipliers.data() +
                                                         r.nlp.inequality_multipliers.size());
-  j["optimum_run"] = run_summary(*p.parameters->apply(r.values_si), r.run);
+  j["optimum_run"] = run_summary(optimum_model.mission(), optimum_run);
   std::ofstream out(dir / "summary.json");
   out << j.dump(2) << "\n";
   return j;

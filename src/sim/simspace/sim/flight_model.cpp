@@ -109,6 +109,24 @@ void FlightSystem::set_phase(const PhaseComputation* phase, double phase_start_s
   if (phase) ws_.set_discrete(phase->discrete());
   phase_start_s_ = phase_start_s;
   memo_valid_ = false;
+  // The slots check_finite scans: what the phase's blocks write, less the variables that may
+  // be undefined, adjacent slots merged.
+  finite_slots_.clear();
+  if (!phase) return;
+  const VariableRegistry& reg = model_.registry();
+  for (const Block* block : phase->sequence().blocks()) {
+    for (VarId id : block->writes()) {
+      if (reg.may_be_undefined(id)) continue;
+      const std::size_t offset = reg.offset(id);
+      const std::size_t size = reg.size(id);
+      if (!finite_slots_.empty() &&
+          finite_slots_.back().first + finite_slots_.back().second == offset) {
+        finite_slots_.back().second += size;
+      } else {
+        finite_slots_.emplace_back(offset, size);
+      }
+    }
+  }
 }
 
 void FlightSystem::load(double t, const VecX& x) {
@@ -143,6 +161,15 @@ void FlightSystem::evaluate(double t, const VecX& x) {
 
 void FlightSystem::check_finite(double t_s) const {
   if (!phase_) return;
+  const double* values = ws_.values().data();
+  bool finite = true;
+  for (const auto& [offset, size] : finite_slots_) {
+    for (std::size_t i = 0; i < size; ++i) finite = finite && std::isfinite(values[offset + i]);
+  }
+  if (!finite) report_non_finite(t_s);
+}
+
+void FlightSystem::report_non_finite(double t_s) const {
   const VariableRegistry& reg = model_.registry();
   for (const Block* block : phase_->sequence().blocks()) {
     for (VarId id : block->writes()) {
@@ -157,6 +184,7 @@ void FlightSystem::check_finite(double t_s) const {
       }
     }
   }
+  throw NumericalError(fmt::format("non-finite value in the flight variables at t = {} s", t_s));
 }
 
 void FlightSystem::derivatives(double t, const VecX& x, VecX& dxdt) {

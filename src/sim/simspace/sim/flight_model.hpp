@@ -4,6 +4,7 @@
 /// transitions, and the ode::System that the integrators step.
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "simspace/math/types.hpp"
@@ -112,6 +113,8 @@ class FlightSystem final : public ode::System {
 
  private:
   void load(double t, const VecX& x);
+  /// The slow path of check_finite: finds and reports the first non-finite value.
+  [[noreturn]] void report_non_finite(double t_s) const;
   const FlightModel& model_;
   Workspace ws_;
   std::size_t derivatives_offset_;  // first workspace slot of the derivatives (to the end)
@@ -125,6 +128,8 @@ class FlightSystem final : public ode::System {
   };
   std::vector<StateCopy> copies_;  // from FlightModel::slots(), resolved once
   const PhaseComputation* phase_ = nullptr;
+  /// (offset, size) of the workspace slots check_finite scans, set with the phase.
+  std::vector<std::pair<std::size_t, std::size_t>> finite_slots_;
   double phase_start_s_ = 0.0;
   bool memo_valid_ = false;  // ws_ holds the values at (memo_t_s_, memo_x_)
   double memo_t_s_ = 0.0;

@@ -53,8 +53,10 @@ PhaseRunner::PhaseRunner(FlightSystem& system, DiscreteState& ds, Trajectory& tr
       trajectory_(trajectory),
       options_(options) {}
 
-void PhaseRunner::record(double t, const VecX& x) {
-  trajectory_.rows.push_back(sample_trajectory(system_, ds_, t, x));
+void PhaseRunner::record(double t, const VecX& x, bool grid) {
+  trajectory_.rows.push_back(grid && options_.grid_columns
+                                 ? sample_columns(system_, ds_, t, x, *options_.grid_columns)
+                                 : sample_trajectory(system_, ds_, t, x));
   trajectory_.phase_of_row.push_back(ds_.phase());
   if (options_.progress) options_.progress(t, ds_.phase(), trajectory_.rows.back());
 }
@@ -136,7 +138,7 @@ bool PhaseRunner::integrate_to_next_event(const PhaseConfig& phase, ode::Stepper
   opts.output_origin_s = 0.0;
   // Rows on the output grid; integrate() also reports its final instant, which is dropped
   // after the call and recorded with its event instead.
-  opts.observer = [this](double tt, const VecX& xx) { record(tt, xx); };
+  opts.observer = [this](double tt, const VecX& xx) { record(tt, xx, true); };
   const double t_call = t;
   stepper.initialize(system_, t, x);
   const long evals_before = stepper.evaluations();

@@ -47,7 +47,8 @@ class PhaseRunner {
                      const VecX& x, PhaseOutcome& out);
   void stop(PhaseOutcome& out, StopReason reason, std::string message, double t, const VecX& x,
             const PhaseConfig& phase, EventKind kind, const char* name);
-  void record(double t, const VecX& x);
+  /// Records a row at (t, x); `grid`: a row of the output grid (RunOptions::grid_columns).
+  void record(double t, const VecX& x, bool grid = false);
   void record_event(PhaseOutcome& out, const PhaseConfig& phase, const EventTag& tag, double t,
                     const VecX& x);
   /// Liquid motors ignited on an empty tank burn out at once.

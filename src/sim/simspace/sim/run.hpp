@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,11 @@ struct RunOptions {
   /// Called at every output instant with the mission time, the phase index and the current
   /// output row (for progress displays). May be empty.
   std::function<void(double t_s, std::size_t phase, const std::vector<double>& row)> progress;
+  /// When set, the rows of the output grid hold only `t` and these columns (indices into
+  /// trajectory_columns(), see sample_columns), NaN elsewhere; the rows of phase starts and
+  /// events stay whole. For runs read only at their events and on a few columns (an
+  /// optimiser's); a trajectory to be written needs whole rows.
+  std::optional<std::vector<std::size_t>> grid_columns;
 };
 
 /// Runs `model`'s mission from its initial state. Throws InputError for configuration errors

@@ -263,4 +263,45 @@ std::vector<double> sample_trajectory(FlightSystem& system, const DiscreteState&
   return o;
 }
 
+namespace {
+
+/// The flight variable a column is, for the columns that are one (k_none otherwise).
+VarId direct_variable(const FlightVariables& v, std::string_view column) {
+  const std::pair<std::string_view, VarId> direct[] = {
+      {"altitude", v.altitude}, {"latitude", v.latitude},   {"longitude", v.longitude},
+      {"mach", v.mach},         {"qbar", v.qbar},           {"alpha", v.alpha},
+      {"beta", v.beta},         {"alpha_p", v.alpha_p},     {"alpha_y", v.alpha_y},
+      {"alpha_total", v.alpha_total}, {"thrust", v.thrust}, {"mass", v.mass},
+      {"temperature", v.temperature}, {"pressure", v.pressure}, {"density", v.density},
+      {"speed_of_sound", v.speed_of_sound}};
+  for (const auto& [name, id] : direct) {
+    if (name == column) return id;
+  }
+  return VarId{};
+}
+
+}  // namespace
+
+std::vector<double> sample_columns(FlightSystem& system, const DiscreteState& discrete,
+                                   double t, const VecX& x, std::span<const std::size_t> columns) {
+  const FlightVariables& v = system.model().vars();
+  std::vector<double> row(k_columns.size(), std::numeric_limits<double>::quiet_NaN());
+  row[0] = t;
+  bool evaluated = false;
+  for (const std::size_t c : columns) {
+    const std::string_view name = k_columns.at(c).name;
+    const VarId id = name == "q_alpha" ? v.qbar : direct_variable(v, name);
+    if (name == "t") continue;
+    if (id == VarId{}) return sample_trajectory(system, discrete, t, x);
+    if (!evaluated) {
+      system.evaluate(t, x);
+      system.check_finite(t);
+      evaluated = true;
+    }
+    const Workspace& ws = system.workspace();
+    row[c] = name == "q_alpha" ? ws.scalar(v.qbar) * ws.scalar(v.alpha_total) : ws.scalar(id);
+  }
+  return row;
+}
+
 }  // namespace simspace::sim

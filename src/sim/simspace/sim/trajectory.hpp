@@ -48,4 +48,13 @@ struct Trajectory {
 std::vector<double> sample_trajectory(FlightSystem& system, const DiscreteState& discrete,
                                       double t_s, const VecX& x);
 
+/// A row of the full width holding only `t` and the columns `columns` (indices into
+/// trajectory_columns()), NaN elsewhere: the cheap row of a run that reads a few columns
+/// between its events (an optimiser's path constraints). Columns that are flight variables
+/// (altitude, Mach, qbar, incidences, thrust, mass, the atmosphere) are read from the system's
+/// evaluation; any other one computes the whole sample. Checks finiteness as the full sample.
+std::vector<double> sample_columns(FlightSystem& system, const DiscreteState& discrete,
+                                   double t_s, const VecX& x,
+                                   std::span<const std::size_t> columns);
+
 }  // namespace simspace::sim
