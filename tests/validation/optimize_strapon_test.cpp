@@ -129,5 +129,28 @@ TEST(OptimizeStrapOn, MaximumPayloadToOrbitalElementsWithTwoBurnsAndJettisonedBo
   fs::remove_all(dir);
 }
 
+// The 35-variable steering-table problem (examples/optimize/delta2_steering_table.yaml): its
+// starting table samples the attitude that the linear tangent law of the 11-variable optimum
+// flies, every 26.25 s, so the first run must reach that optimum's orbit. The table is linear
+// between nodes where the law is smooth: the chord error, ~(26 s)^2 / 8 times the attitude's
+// second derivative (~1e-4 deg/s^2), ~0.01 deg over 420 s of burn, moves the orbit by ~1 km
+// in a. Observed a 600.005 km above the equatorial radius, e 5.2e-4 (the optimum's 5.08e-4),
+// i 35.000 deg: 1.5 km on a (the problem's 0.5 km and the chord's 1 km), e below 6e-4, and
+// the problem's own 0.01 deg on i and 0.05 deg on the RAAN.
+TEST(OptimizeStrapOn, SteeringTableStartFliesTheLinearTangentOptimum) {
+  const auto p = load_optimize_problem("delta2_steering_table.yaml");
+  ASSERT_EQ(p->nlp.variables.size(), 35U);
+  std::vector<double> start;
+  for (const trajopt::DesignVariable& v : p->nlp.variables) start.push_back(v.initial);
+  const sim::RunResult run = p->nlp.simulate(start);
+  ASSERT_EQ(run.reason, sim::StopReason::completed) << run.message;
+  constexpr double k_a_tol_m = 1.5e3;
+  constexpr double k_e_max = 6e-4;
+  EXPECT_NEAR(final_value(run, "orbit_a"), k_r_eq_m + k_target_alt_m, k_a_tol_m);
+  EXPECT_LE(final_value(run, "orbit_e"), k_e_max);
+  EXPECT_NEAR(final_value(run, "orbit_i"), k_target_i_deg * k_deg, 0.01 * k_deg);
+  EXPECT_NEAR(final_value(run, "orbit_raan"), k_target_raan_deg * k_deg, 0.05 * k_deg);
+}
+
 }  // namespace
 }  // namespace simspace::testing
