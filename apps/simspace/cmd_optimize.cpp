@@ -122,7 +122,8 @@ void print_mission_result(const trajopt::MissionNlpResult& r, const nlohmann::js
     }
     fmt::print("\n");
   }
-  fmt::print("{} runs, {:.2f} s wall time\n", r.simulations, r.wall_time_s);
+  fmt::print("{} runs ({} resumed from a phase checkpoint), {:.2f} s wall time\n", r.simulations,
+             r.resumed_simulations, r.wall_time_s);
   fmt::print("outputs: {}\n", (dir / "mission.yaml").string());
   for (const char* file : {"history.csv", "summary.json", "trajectory.csv"}) {
     fmt::print("         {}\n", (dir / file).string());

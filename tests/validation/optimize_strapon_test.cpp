@@ -14,7 +14,9 @@
 
 #include "optimize_testing.hpp"
 #include "simspace/core/constants.hpp"
+#include "simspace/io/config_loader.hpp"
 #include "simspace/io/mission_loader.hpp"
+#include "simspace/io/mission_parameters.hpp"
 #include "simspace/io/mission_problem.hpp"
 #include "simspace/sim/flight_model.hpp"
 #include "simspace/sim/run.hpp"
@@ -150,6 +152,46 @@ TEST(OptimizeStrapOn, SteeringTableStartFliesTheLinearTangentOptimum) {
   EXPECT_LE(final_value(run, "orbit_e"), k_e_max);
   EXPECT_NEAR(final_value(run, "orbit_i"), k_target_i_deg * k_deg, 0.01 * k_deg);
   EXPECT_NEAR(final_value(run, "orbit_raan"), k_target_raan_deg * k_deg, 0.05 * k_deg);
+}
+
+// A run resumed at a phase checkpoint is the whole run, bit for bit, when only that phase and
+// later ones changed: the Delta II mission in 3-DOF and 6-DOF, the first second-stage burn's
+// duration (phase 10) and the second burn's (phase 12) changed after a whole run.
+TEST(ResumeMission, IsTheWholeRunWhenOnlyLaterPhasesChanged) {
+  for (const char* dof : {"3", "6"}) {
+    io::ConfigNode tree = io::load_config(source_dir() / "examples" / "delta2" / "mission.yaml");
+    io::node_at_path(tree, "simulation.dof", {}).merge(io::ConfigNode::make_scalar(dof, {}));
+    io::MissionParameters parameters(
+        tree, {"phases[10].end.time_in_phase", "phases[12].end.time_in_phase"}, "test");
+    sim::RunOptions keep;
+    keep.keep_checkpoints = true;
+    const std::vector<double> base_values = {260.0, 37.0};
+    const sim::RunResult base = sim::run_mission(sim::FlightModel(parameters.apply(base_values)), keep);
+    ASSERT_EQ(base.reason, sim::StopReason::completed) << base.message;
+    ASSERT_EQ(base.checkpoints.size(), 13U);
+    for (const auto& [values, phase] : {std::pair{std::vector<double>{261.5, 37.0}, 10UL},
+                                        std::pair{std::vector<double>{260.0, 36.0}, 12UL}}) {
+      const sim::FlightModel model(parameters.apply(values));
+      const sim::RunResult whole = sim::run_mission(model, keep);
+      const sim::RunResult resumed = sim::resume_mission(model, base, phase, keep);
+      EXPECT_EQ(resumed.reason, whole.reason) << dof;
+      EXPECT_TRUE(resumed.trajectory.rows == whole.trajectory.rows) << dof << "-DOF, phase " << phase;
+      EXPECT_EQ(resumed.trajectory.phase_of_row, whole.trajectory.phase_of_row);
+      ASSERT_EQ(resumed.events.size(), whole.events.size());
+      for (std::size_t k = 0; k < whole.events.size(); ++k) {
+        EXPECT_EQ(resumed.events[k].t_s, whole.events[k].t_s) << k;
+        EXPECT_TRUE(resumed.events[k].sample == whole.events[k].sample) << k;
+      }
+      EXPECT_TRUE(resumed.final_state == whole.final_state) << dof;
+      EXPECT_EQ(resumed.steps, whole.steps);
+      EXPECT_EQ(resumed.rhs_evaluations, whole.rhs_evaluations);
+      EXPECT_EQ(resumed.checkpoints.size(), whole.checkpoints.size());
+    }
+    EXPECT_THROW((void)sim::resume_mission(sim::FlightModel(parameters.apply(base_values)),
+                                           sim::run_mission(sim::FlightModel(parameters.mission())),
+                                           10),
+                 InputError);  // a run without checkpoints cannot be resumed
+  }
 }
 
 }  // namespace

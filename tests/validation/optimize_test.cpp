@@ -196,6 +196,31 @@ TEST(OptimizeSlv3, ThreadsChangeNothingButTheWallTime) {
   EXPECT_EQ(a.values_si, b.values_si);
 }
 
+// Runs that differ from a cached one only from some phase on resume it at that phase's
+// checkpoint (the kick, the stage-2 and stage-3 rates, the coast attitude); the solve is the
+// same bit for bit as with whole runs.
+TEST(OptimizeSlv3, ResumedRunsChangeNothingButTheCost) {
+  const auto p = load_optimize_problem("slv3_max_payload.yaml");
+  trajopt::MissionNlpOptions whole = p->options;
+  whole.resume_runs = false;
+  whole.threads = 1;
+  trajopt::MissionNlpOptions resumed = p->options;
+  resumed.threads = 1;
+  const trajopt::MissionNlpResult a = trajopt::solve_mission_nlp(p->nlp, whole);
+  const trajopt::MissionNlpResult b = trajopt::solve_mission_nlp(p->nlp, resumed);
+  EXPECT_EQ(a.simulations, b.simulations);
+  ASSERT_EQ(a.iterations.size(), b.iterations.size());
+  for (std::size_t k = 0; k < a.iterations.size(); ++k) {
+    EXPECT_EQ(a.iterations[k].point.values_si, b.iterations[k].point.values_si) << k;
+    EXPECT_EQ(a.iterations[k].point.constraints, b.iterations[k].point.constraints) << k;
+  }
+  EXPECT_EQ(a.values_si, b.values_si);
+  EXPECT_EQ(a.resumed_simulations, 0);
+  // Four of the six variables act from a later phase: most difference runs resume.
+  EXPECT_GT(b.resumed_simulations, b.simulations / 3);
+  std::printf("  %d of %d runs resumed\n", b.resumed_simulations, b.simulations);
+}
+
 // The paper's method on the same problem: the method of multipliers (eq. 60) with the BFGS
 // inner minimiser, from the same start, against SLSQP.
 TEST(OptimizeSlv3, MethodOfMultipliersReachesTheSlsqpOptimum) {

@@ -30,6 +30,9 @@ class MissionParameters {
 
   std::size_t size() const noexcept { return handles_.size(); }
   const std::string& key(std::size_t i) const { return handles_.at(i).key; }
+  /// The phase index i of key `i` when it lies below phases[i] (it changes that phase alone),
+  /// -1 when it changes the whole mission.
+  long phase_of(std::size_t i) const { return handles_.at(i).phase; }
   /// The mission with the values last applied (the tree's own values before the first apply).
   std::shared_ptr<const sim::MissionConfig> mission() const noexcept { return build_.mission; }
   /// The tree with the values last applied.

@@ -450,6 +450,7 @@ std::shared_ptr<MissionProblem> load_mission_problem(const ConfigNode& root,
 
   // The runs keep, between their events, only the columns the path constraints read.
   sim::RunOptions run_options;
+  run_options.keep_checkpoints = true;  // runs that differ from phase k on resume there
   run_options.grid_columns.emplace();
   for (const trajopt::PathConstraint& c : p->nlp.path) {
     run_options.grid_columns->push_back(sim::column_index(c.column));
@@ -459,17 +460,32 @@ std::shared_ptr<MissionProblem> load_mission_problem(const ConfigNode& root,
     const sim::FlightModel model(parameters->apply(values));
     return sim::run_mission(model, run_options);
   };
+  p->nlp.resume = [parameters, run_options](const std::vector<double>& values,
+                                            const sim::RunResult& base, std::size_t phase) {
+    const sim::FlightModel model(parameters->apply(values));
+    return sim::resume_mission(model, base, phase, run_options);
+  };
+  for (std::size_t i = 0; i < p->keys.size(); ++i) {
+    p->nlp.first_phase.push_back(static_cast<int>(p->parameters->phase_of(i)));
+  }
   // Another thread's simulation: its own handles on its own copy of the tree, sharing only
   // the read-only models (the US76 grid is built once, under call_once).
-  p->nlp.make_simulation = [p = p.get(), run_options]() -> trajopt::MissionSimulation {
+  p->nlp.make_simulation = [p = p.get(), run_options]() -> trajopt::MissionRuns {
     std::vector<std::string> own_keys;
     for (const MissionKeyVariable& k : p->keys) own_keys.push_back(k.key);
     auto own = std::make_shared<MissionParameters>(p->mission_tree, std::move(own_keys),
                                                    p->problem_file.string(), p->shared);
-    return [own, run_options](const std::vector<double>& values) {
+    trajopt::MissionRuns runs;
+    runs.simulate = [own, run_options](const std::vector<double>& values) {
       const sim::FlightModel model(own->apply(values));
       return sim::run_mission(model, run_options);
     };
+    runs.resume = [own, run_options](const std::vector<double>& values,
+                                     const sim::RunResult& base, std::size_t phase) {
+      const sim::FlightModel model(own->apply(values));
+      return sim::resume_mission(model, base, phase, run_options);
+    };
+    return runs;
   };
   trajopt::validate(p->nlp);
   return p;
@@ -587,6 +603,7 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
   }
   j["design_variables"] = vars;
   j["step_study_runs"] = r.step_study_simulations;
+  j["resumed_runs"] = r.resumed_simulations;
   const trajopt::MissionObjective& o = p.nlp.objective;
   j["objective"] = {
       {"sense", o.maximise ? "maximise" : "minimise"},

@@ -87,12 +87,15 @@ void PhaseRunner::shut_down_empty_tanks(const VecX& x) {
   }
 }
 
-PhaseOutcome PhaseRunner::fly(std::size_t p, double& t, VecX& x) {
+PhaseOutcome PhaseRunner::fly(std::size_t p, double& t, VecX& x, const Mat3* start_attitude) {
   const MissionConfig& m = model_.mission();
   const PhaseConfig& phase = m.phases.at(p);
   phase_index_ = p;
   last_phase_ = p + 1 == m.phases.size();
-  ds_.begin_phase(p, t, model_.motion().phase_start_attitude(model_, p, x, system_.workspace()));
+  // Called also when the attitude is given: it may normalise the state (the quaternion).
+  const Mat3 derived = model_.motion().phase_start_attitude(model_, p, x, system_.workspace());
+  const Mat3 attitude = start_attitude != nullptr ? *start_attitude : derived;
+  ds_.begin_phase(p, t, attitude);
   apply_transitions(*m.vehicle, phase, t, ds_);
   const PhaseComputation computation(model_, phase, ds_);
   system_.set_phase(&computation, t);
@@ -101,6 +104,7 @@ PhaseOutcome PhaseRunner::fly(std::size_t p, double& t, VecX& x) {
   }
   auto stepper = ode::make_stepper(phase.integrator.method, phase.integrator.options);
   PhaseOutcome out;
+  out.start_attitude = attitude;
   try {
     record(t, x);  // the phase's first row, after its transitions
     while (integrate_to_next_event(phase, *stepper, t, x, out)) {

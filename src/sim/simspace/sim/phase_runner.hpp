@@ -23,6 +23,7 @@ struct PhaseOutcome {
   std::string message;  ///< why it stopped
   long rhs_evaluations = 0;
   long steps = 0;
+  Mat3 start_attitude = Mat3::Identity();  ///< the attitude the phase started from
 };
 
 /// Flies the phases of one run, one at a time, on one FlightSystem and discrete state.
@@ -35,7 +36,9 @@ class PhaseRunner {
   /// Flies phase `p` from (t, x), which it advances to the phase's end. InputError for a
   /// configuration error found at phase start; numerical failures are a StopReason::numerical
   /// outcome with the time in the message.
-  PhaseOutcome fly(std::size_t p, double& t, VecX& x);
+  /// `start_attitude`, when given, is the attitude the phase starts from (a resumed run's);
+  /// otherwise the motion model derives it from x and the last evaluation.
+  PhaseOutcome fly(std::size_t p, double& t, VecX& x, const Mat3* start_attitude = nullptr);
 
  private:
   /// One integrate call, from (t, x) to the next event or scheduled instant. Returns false

@@ -2,7 +2,9 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <chrono>
+#include <string>
 #include <sstream>
 
 #include "simspace/core/error.hpp"
@@ -40,21 +42,22 @@ std::string to_string(StopReason reason) {
   return "unknown";
 }
 
-RunResult run_mission(const FlightModel& model, const RunOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const MissionConfig& m = model.mission();
-  const vehicle::Vehicle& veh = *m.vehicle;
-  if (m.phases.empty()) throw InputError("phases", "the mission has no phase");
+namespace {
 
-  RunResult result;
-  for (const auto& p : m.phases) result.trajectory.phase_names.push_back(p.name);
-  DiscreteState ds(veh);
+/// Flies phases `first` onwards from (t, x, ds) into `result`, keeping checkpoints if asked.
+void fly_phases(const FlightModel& model, const RunOptions& options, std::size_t first,
+                double t, VecX x, DiscreteState& ds, const Mat3* start_attitude,
+                RunResult& result) {
+  const MissionConfig& m = model.mission();
   FlightSystem system(model);
   PhaseRunner runner(system, ds, result.trajectory, options);
-  VecX x = initial_state(model);
-  double t = 0.0;
-  for (std::size_t p = 0; p < m.phases.size(); ++p) {
-    PhaseOutcome outcome = runner.fly(p, t, x);
+  for (std::size_t p = first; p < m.phases.size(); ++p) {
+    if (options.keep_checkpoints) {
+      result.checkpoints.push_back({p, t, x, ds, Mat3::Identity(), result.trajectory.rows.size(),
+                                    result.events.size(), result.rhs_evaluations, result.steps});
+    }
+    PhaseOutcome outcome = runner.fly(p, t, x, p == first ? start_attitude : nullptr);
+    if (options.keep_checkpoints) result.checkpoints.back().start_attitude = outcome.start_attitude;
     result.rhs_evaluations += outcome.rhs_evaluations;
     result.steps += outcome.steps;
     for (EventRecord& e : outcome.events) result.events.push_back(std::move(e));
@@ -67,11 +70,55 @@ RunResult run_mission(const FlightModel& model, const RunOptions& options) {
   result.final_state = x;
   result.final_time_s = t;
   const int propellant = model.layout().propellant;
-  for (std::size_t i = 0; i < veh.tank_count(); ++i) {
+  for (std::size_t i = 0; i < m.vehicle->tank_count(); ++i) {
     result.propellant_left_kg.push_back(x[propellant + static_cast<int>(i)]);
   }
-  result.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+RunResult run_mission(const FlightModel& model, const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const MissionConfig& m = model.mission();
+  if (m.phases.empty()) throw InputError("phases", "the mission has no phase");
+  RunResult result;
+  for (const auto& p : m.phases) result.trajectory.phase_names.push_back(p.name);
+  DiscreteState ds(*m.vehicle);
+  fly_phases(model, options, 0, 0.0, initial_state(model), ds, nullptr, result);
+  result.wall_time_s = seconds_since(wall_start);
+  return result;
+}
+
+RunResult resume_mission(const FlightModel& model, const RunResult& base, std::size_t phase,
+                         const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const auto it = std::find_if(base.checkpoints.begin(), base.checkpoints.end(),
+                               [&](const PhaseCheckpoint& c) { return c.phase == phase; });
+  if (it == base.checkpoints.end()) {
+    throw InputError("phases[" + std::to_string(phase) + "]",
+                     "the run to resume did not keep a checkpoint at this phase's start");
+  }
+  const PhaseCheckpoint& c = *it;
+  RunResult result;
+  result.trajectory.phase_names = base.trajectory.phase_names;
+  const auto rows = static_cast<std::ptrdiff_t>(c.rows);
+  result.trajectory.rows.assign(base.trajectory.rows.begin(), base.trajectory.rows.begin() + rows);
+  result.trajectory.phase_of_row.assign(base.trajectory.phase_of_row.begin(),
+                                        base.trajectory.phase_of_row.begin() + rows);
+  result.events.assign(base.events.begin(),
+                       base.events.begin() + static_cast<std::ptrdiff_t>(c.events));
+  result.rhs_evaluations = c.rhs_evaluations;
+  result.steps = c.steps;
+  if (options.keep_checkpoints) {
+    result.checkpoints.assign(base.checkpoints.begin(), it);
+  }
+  DiscreteState ds = c.discrete;
+  fly_phases(model, options, phase, c.t_s, c.x, ds, &c.start_attitude, result);
+  result.wall_time_s = seconds_since(wall_start);
   return result;
 }
 

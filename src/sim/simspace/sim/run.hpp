@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "simspace/analysis/orbital_elements.hpp"
+#include "simspace/flow/discrete_state.hpp"
 #include "simspace/sim/flight_model.hpp"
 #include "simspace/sim/trajectory.hpp"
 
@@ -45,6 +46,20 @@ struct EventRecord {
   std::vector<double> sample;  ///< the trajectory columns at that instant [SI]
 };
 
+/// Where a run stood at the start of one of its phases, before the phase's transitions: what
+/// resume_mission needs to fly on from there.
+struct PhaseCheckpoint {
+  std::size_t phase = 0;
+  double t_s = 0.0;
+  VecX x;
+  DiscreteState discrete;
+  Mat3 start_attitude = Mat3::Identity();  ///< the attitude the phase started from
+  std::size_t rows = 0;                    ///< trajectory rows recorded before the phase
+  std::size_t events = 0;                  ///< events recorded before the phase
+  long rhs_evaluations = 0;                ///< before the phase
+  long steps = 0;                          ///< before the phase
+};
+
 /// The outcome of a run.
 struct RunResult {
   StopReason reason = StopReason::completed;
@@ -57,6 +72,8 @@ struct RunResult {
   long rhs_evaluations = 0;
   long steps = 0;
   double wall_time_s = 0.0;
+  /// One per phase started, when RunOptions::keep_checkpoints.
+  std::vector<PhaseCheckpoint> checkpoints;
 };
 
 /// Options of a run that do not change its result.
@@ -69,12 +86,23 @@ struct RunOptions {
   /// events stay whole. For runs read only at their events and on a few columns (an
   /// optimiser's); a trajectory to be written needs whole rows.
   std::optional<std::vector<std::size_t>> grid_columns;
+  /// Keep a PhaseCheckpoint at every phase start (RunResult::checkpoints), so that runs which
+  /// differ from this one only from some phase on can resume it there (resume_mission).
+  bool keep_checkpoints = false;
 };
 
 /// Runs `model`'s mission from its initial state. Throws InputError for configuration errors
 /// found at phase start (an unknown motor, a burnout end on a motor that is not burning);
 /// numerical failures end the run with StopReason::numerical and the time in the message.
 RunResult run_mission(const FlightModel& model, const RunOptions& options = {});
+
+/// Flies `model`'s mission on from the start of phase `phase` as `base` reached it (base must
+/// have kept its checkpoints), with base's rows and events before that phase: the same result,
+/// bit for bit, as run_mission(model) when `model` flies exactly as base's model did before
+/// `phase` (it differs only in that phase's and later phases' configurations). InputError
+/// when base has no checkpoint of `phase`.
+RunResult resume_mission(const FlightModel& model, const RunResult& base, std::size_t phase,
+                         const RunOptions& options = {});
 
 /// The text of a stop reason ("completed", "ground_impact", ...).
 std::string to_string(StopReason reason);

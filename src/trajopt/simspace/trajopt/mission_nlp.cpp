@@ -120,8 +120,11 @@ struct Point {
 /// the run numbering do not depend on the thread count.
 class Evaluator {
  public:
-  Evaluator(const MissionNlp& problem, int threads)
-      : problem_(problem), capacity_(2 * problem.variables.size() + 3) {
+  Evaluator(const MissionNlp& problem, int threads, bool resume = false)
+      : problem_(problem),
+        capacity_(2 * problem.variables.size() + 3),
+        own_{problem.simulate, problem.resume},
+        resume_(resume && problem.resume && problem.first_phase.size() == problem.variables.size()) {
     for (const DesignVariable& v : problem.variables) {
       scale_.push_back(v.scale > 0.0 ? v.scale : default_scale(v));
     }
@@ -162,7 +165,7 @@ class Evaluator {
         return cache_.front().second;
       }
     }
-    insert(x, compute(problem_.simulate, to_si(x)));
+    insert(x, compute(own_, to_si(x)));
     return cache_.front().second;
   }
 
@@ -185,9 +188,11 @@ class Evaluator {
     }
   }
 
-  Point compute(const MissionSimulation& simulate, const std::vector<double>& values) const {
+  Point compute(const MissionRuns& runs, const std::vector<double>& values) const {
     Point p;
-    p.run = simulate(values);
+    const auto [base, phase] = resumable(values);
+    p.run = base != nullptr ? runs.resume(values, *base, phase) : runs.simulate(values);
+    if (base != nullptr) ++resumed_;
     p.eval.values_si = values;
     p.eval.stop = p.run.reason;
     const MissionObjective& o = problem_.objective;
@@ -235,8 +240,30 @@ class Evaluator {
   }
 
   int simulations() const { return simulations_; }
+  int resumed() const { return resumed_; }
 
  private:
+  /// The cached run that `values` can resume, and the phase to resume it at: the run whose
+  /// values differ from `values` only in variables that act from some phase on, with the
+  /// latest such phase (and a checkpoint there). {nullptr, 0} when there is none.
+  std::pair<const sim::RunResult*, std::size_t> resumable(const std::vector<double>& values) const {
+    std::pair<const sim::RunResult*, std::size_t> best{nullptr, 0};
+    if (!resume_) return best;
+    for (const auto& [x, point] : cache_) {
+      const std::vector<double>& other = point.eval.values_si;
+      int phase = std::numeric_limits<int>::max();
+      for (std::size_t i = 0; i < values.size() && phase > 0; ++i) {
+        if (values[i] != other[i]) phase = std::min(phase, problem_.first_phase[i]);
+      }
+      if (phase <= 0 || phase == std::numeric_limits<int>::max()) continue;
+      const auto p = static_cast<std::size_t>(phase);
+      const auto& c = point.run.checkpoints;
+      const bool kept = std::any_of(c.begin(), c.end(), [&](const auto& k) { return k.phase == p; });
+      if (kept && p > best.second) best = {&point.run, p};
+    }
+    return best;
+  }
+
   bool cached(const VecX& x) const {
     return std::any_of(cache_.begin(), cache_.end(), [&](const auto& e) {
       return e.first.size() == x.size() && e.first == x;
@@ -260,10 +287,10 @@ class Evaluator {
     while (extra_.size() + 1 < workers) extra_.push_back(problem_.make_simulation());
     std::atomic<std::size_t> next{0};
     const auto work = [&](std::size_t w) {
-      const MissionSimulation& simulate = w == 0 ? problem_.simulate : extra_[w - 1];
+      const MissionRuns& runs = w == 0 ? own_ : extra_[w - 1];
       for (std::size_t k = next++; k < todo.size(); k = next++) {
         try {
-          done[k] = compute(simulate, to_si(*todo[k]));
+          done[k] = compute(runs, to_si(*todo[k]));
         } catch (...) {
           failed[k] = std::current_exception();
         }
@@ -282,7 +309,10 @@ class Evaluator {
   std::list<std::pair<VecX, Point>> cache_;  ///< most recently used first
   int simulations_ = 0;
   unsigned threads_ = 1;
-  std::vector<MissionSimulation> extra_;  ///< the simulations of threads 1, 2, ...
+  MissionRuns own_;                 ///< the calling thread's simulation
+  std::vector<MissionRuns> extra_;  ///< the simulations of threads 1, 2, ...
+  bool resume_ = false;
+  mutable std::atomic<int> resumed_{0};  ///< runs flown from a checkpoint (compute is const)
 };
 
 }  // namespace
@@ -380,7 +410,7 @@ MissionEvaluation evaluate_mission(const MissionNlp& problem,
                                    const std::vector<double>& values_si) {
   validate(problem);
   Evaluator e(problem, 1);
-  MissionEvaluation eval = e.compute(problem.simulate, values_si).eval;
+  MissionEvaluation eval = e.compute(MissionRuns{problem.simulate, problem.resume}, values_si).eval;
   eval.simulation = 1;
   return eval;
 }
@@ -430,7 +460,7 @@ MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOp
                                    const MissionProgress& progress) {
   validate(problem);
   const auto t0 = std::chrono::steady_clock::now();
-  Evaluator ev(problem, options.threads);
+  Evaluator ev(problem, options.threads, options.resume_runs);
 
   nlp::NlpProblem nlp;
   nlp.n = static_cast<int>(problem.variables.size());
@@ -521,6 +551,7 @@ MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOp
   r.best = best.eval;
   r.run = best.run;
   r.simulations = ev.simulations();
+  r.resumed_simulations = ev.resumed();
   const bool within = best.eval.max_violation <= 1.0;
   r.converged = r.nlp.converged && within;
   r.message = r.nlp.message;

@@ -100,6 +100,18 @@ struct MissionObjective {
 /// impact, numerical failure) is returned as such and read at its last row.
 using MissionSimulation = std::function<sim::RunResult(const std::vector<double>& values_si)>;
 
+/// Flies `values_si` on from the start of phase `phase` of `base`, a run of the same problem
+/// that kept its checkpoints (sim::resume_mission): valid when the values differ from base's
+/// only in variables whose MissionNlp::first_phase is `phase` or later.
+using MissionResumption = std::function<sim::RunResult(
+    const std::vector<double>& values_si, const sim::RunResult& base, std::size_t phase)>;
+
+/// A simulation and its resumption, for one thread.
+struct MissionRuns {
+  MissionSimulation simulate;
+  MissionResumption resume;  ///< may be empty
+};
+
 /// Eq. 57-58 on the simulator.
 struct MissionNlp {
   std::vector<DesignVariable> variables;
@@ -110,7 +122,14 @@ struct MissionNlp {
   /// Makes another simulation, independent of `simulate` and of every other one made (its own
   /// copy of whatever a run writes into), so that the runs of one gradient can fly on several
   /// threads. Empty: every run is flown by `simulate`, on the calling thread.
-  std::function<MissionSimulation()> make_simulation;
+  std::function<MissionRuns()> make_simulation;
+  /// Resumption of a run (may be empty): a run whose values differ from a cached run's only
+  /// in variables that act from some phase on is flown from that phase's start, with the
+  /// cached run's rows before it; the result is the same as a whole run's.
+  MissionResumption resume;
+  /// The first phase each variable can change (its key lies below phases[i]): i, or -1 when it
+  /// changes the whole run (a vehicle, launch or environment key). Empty: all -1.
+  std::vector<int> first_phase;
 };
 
 /// How to solve it.
@@ -129,6 +148,9 @@ struct MissionNlpOptions {
   /// Choose each variable's difference step by a step study at the initial point
   /// (nlp/step_study.hpp) instead of inner.differences.relative_step.
   bool study_difference_steps = false;
+  /// Resume runs from a cached run's phase checkpoint where the problem allows it
+  /// (MissionNlp::resume); the result does not depend on it.
+  bool resume_runs = true;
 };
 
 /// One simulated decision vector, as recorded in the history.
@@ -160,6 +182,7 @@ struct MissionNlpResult {
   nlp::NlpResult nlp;                          ///< the scaled NLP's result (multipliers etc.)
   std::vector<MissionIterate> iterations; ///< one per outer iteration
   int simulations = 0;                    ///< runs used
+  int resumed_simulations = 0;            ///< of which flown on from a cached run's checkpoint
   /// The difference step of each variable [SI] (from the step study, or the relative rule at
   /// the initial point), and the runs the study used (0 without one).
   std::vector<double> difference_steps_si;
