@@ -88,29 +88,40 @@ void solve(benchmark::State& state, const std::string& method,
   const auto p = problem(name);
   trajopt::MissionNlpOptions o = p->options;
   o.method = method;
+  o.threads = static_cast<int>(state.range(0));
   trajopt::MissionNlpResult r;
   for (auto _ : state) {
     r = trajopt::solve_mission_nlp(p->nlp, o);
   }
   state.counters["runs"] = r.simulations;
+  state.counters["resumed_runs"] = r.resumed_simulations;
+  state.counters["threads"] = o.threads;
   state.counters["payload_kg"] = r.best.objective;
   state.counters["converged"] = r.converged ? 1 : 0;
 }
 
-/// The SLV-3 maximum-payload NLP by the method of multipliers (inner BFGS).
+/// The SLV-3 maximum-payload NLP by the method of multipliers (inner BFGS). The argument of
+/// each solve is its thread count.
 void BM_Level2_Slv3_Multipliers(benchmark::State& state) { solve(state, "multipliers"); }
-BENCHMARK(BM_Level2_Slv3_Multipliers)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Level2_Slv3_Multipliers)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1);
 
 /// The same problem by NLopt's SLSQP directly (the problem file's own solver).
 void BM_Level2_Slv3_Slsqp(benchmark::State& state) { solve(state, "nlopt:LD_SLSQP"); }
-BENCHMARK(BM_Level2_Slv3_Slsqp)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Level2_Slv3_Slsqp)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1);
 
 /// Strap-on boosters, two burns, a, e, i and RAAN targets: the Delta II 7920-class problem
 /// (eleven variables) by SLSQP, its own solver.
 void BM_Level2_Delta2_Slsqp(benchmark::State& state) {
   solve(state, "nlopt:LD_SLSQP", "delta2_max_payload.yaml");
 }
-BENCHMARK(BM_Level2_Delta2_Slsqp)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Level2_Delta2_Slsqp)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1);
+
+/// 35 variables: a 17-node yaw and pitch table of the Delta II second stage's first burn and
+/// its duration (delta2_steering_table.yaml), by SLSQP.
+void BM_Level2_Delta2_SteeringTable_Slsqp(benchmark::State& state) {
+  solve(state, "nlopt:LD_SLSQP", "delta2_steering_table.yaml");
+}
+BENCHMARK(BM_Level2_Delta2_SteeringTable_Slsqp)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1);
 
 /// One 3-DOF run of the Delta II mission with the problem's run settings.
 void BM_Level2_Delta2_FlyMission(benchmark::State& state) {
