@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 #include <list>
+#include <memory>
 #include <set>
 #include <utility>
 
@@ -221,6 +222,42 @@ class Evaluator {
   int simulations_ = 0;
 };
 
+/// The best point flown so far (what the solve returns, whichever point its solver ends at:
+/// SLSQP ends at its last trial point, which can be less feasible than the iterate before):
+/// among the points within every constraint tolerance (max_violation <= 1), the best objective;
+/// while none is, the smallest max_violation. Ties keep the earlier point.
+class BestPoint {
+ public:
+  explicit BestPoint(bool maximise) : maximise_(maximise) {}
+
+  /// Considers the point `p` at scaled x (a point already offered costs one comparison).
+  void offer(const VecX& x, const Point& p) {
+    if (have_ && p.eval.simulation == point_.eval.simulation) return;
+    if (!have_ || better(p.eval, point_.eval)) {
+      x_ = x;
+      point_ = p;
+      have_ = true;
+    }
+  }
+  bool empty() const { return !have_; }
+  const VecX& x() const { return x_; }
+  const Point& point() const { return point_; }
+
+ private:
+  bool better(const MissionEvaluation& a, const MissionEvaluation& b) const {
+    const bool a_within = a.max_violation <= 1.0;
+    const bool b_within = b.max_violation <= 1.0;
+    if (a_within != b_within) return a_within;
+    if (!a_within) return a.max_violation < b.max_violation;
+    return maximise_ ? a.objective > b.objective : a.objective < b.objective;
+  }
+
+  bool maximise_;
+  bool have_ = false;
+  VecX x_;
+  Point point_;
+};
+
 }  // namespace
 
 double default_scale(const DesignVariable& v) {
@@ -319,11 +356,76 @@ MissionEvaluation evaluate_mission(const MissionNlp& problem,
   return e.compute(values_si).eval;
 }
 
+namespace {
+
+/// One violation tolerance for the scaled NLP: the tightest tolerance / scale (the solver's
+/// own default when there are no constraints).
+double violation_tolerance(const MissionNlp& problem, const MissionNlpOptions& options) {
+  double tol = std::numeric_limits<double>::infinity();
+  for (const TerminalConstraint& c : problem.terminal) {
+    tol = std::min(tol, c.tolerance / c.scale);
+  }
+  for (const PathConstraint& c : problem.path) {
+    tol = std::min(tol, c.tolerance / c.scale);
+  }
+  return std::isfinite(tol) ? tol : options.multipliers.violation_tol;
+}
+
+/// Records one iterate: its number, x (scaled) and the outer iteration's record (null for
+/// the start and for a direct NLopt method).
+using IterateRecorder = std::function<void(int, const VecX&, const nlp::OuterIterate*)>;
+
+/// Runs the method of `options` on the scaled NLP from x0, recording its iterates.
+nlp::NlpResult run_solver(const nlp::NlpProblem& nlp, const VecX& x0,
+                          const MissionNlpOptions& options, double violation_tol,
+                          const IterateRecorder& record) {
+  if (options.method == "multipliers") {
+    nlp::MultiplierOptions mo = options.multipliers;
+    mo.violation_tol = violation_tol;
+    int outer = 0;
+    mo.on_outer = [&](const nlp::OuterIterate& o, const VecX& x) { record(++outer, x, &o); };
+    nlp::UnconstrainedOptions io = options.inner;
+    io.max_evaluations = std::min(io.max_evaluations, options.max_simulations);
+    const std::unique_ptr<nlp::UnconstrainedMinimiser> inner =
+        nlp::make_minimiser(options.minimiser, io, "solver.minimiser");
+    return nlp::solve_method_of_multipliers(nlp, x0, *inner, mo);
+  }
+  if (options.method.rfind("nlopt:", 0) == 0) {
+    // One history row per gradient evaluation (SLSQP: per major iterate).
+    int iteration = 0;
+    VecX last = x0;
+    const std::function<void(const VecX&)> on_gradient = [&](const VecX& x) {
+      if (x != last) {
+        record(++iteration, x, nullptr);
+        last = x;
+      }
+    };
+    nlp::NlpResult result = nlp::solve_with_nlopt(
+        nlp, x0, options.method.substr(6), options.inner.x_tol, violation_tol,
+        options.max_simulations, options.inner.differences, on_gradient);
+    if (result.x != last) {
+      record(++iteration, result.x, nullptr);
+    }
+    return result;
+  }
+  throw InputError("solver.method", "unknown method '" + options.method +
+                                        "': expected multipliers or nlopt:<ALGORITHM>");
+}
+
+}  // namespace
+
 MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOptions& options,
                                    const MissionProgress& progress) {
   validate(problem);
   const auto t0 = std::chrono::steady_clock::now();
   Evaluator ev(problem);
+  BestPoint best(problem.objective.maximise);
+  // Every evaluation the solvers ask for passes here, so that each point flown is offered.
+  const auto point = [&](const VecX& x) -> const Point& {
+    const Point& p = ev.at(x);
+    best.offer(x, p);
+    return p;
+  };
 
   nlp::NlpProblem nlp;
   nlp.n = static_cast<int>(problem.variables.size());
@@ -337,28 +439,15 @@ MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOp
   }
   nlp.lower = ev.to_scaled(lower);
   nlp.upper = ev.to_scaled(upper);
-  nlp.objective = [&](const VecX& x) { return ev.at(x).objective_scaled; };
+  nlp.objective = [&](const VecX& x) { return point(x).objective_scaled; };
   if (ev.equalities() > 0) {
-    nlp.equalities = [&](const VecX& x) { return ev.at(x).h; };
+    nlp.equalities = [&](const VecX& x) { return point(x).h; };
   }
   if (ev.inequalities() > 0) {
-    nlp.inequalities = [&](const VecX& x) { return ev.at(x).g; };
-  }
-
-  // One violation tolerance for the scaled NLP: the tightest tolerance / scale.
-  double violation_tol = std::numeric_limits<double>::infinity();
-  for (const TerminalConstraint& c : problem.terminal) {
-    violation_tol = std::min(violation_tol, c.tolerance / c.scale);
-  }
-  for (const PathConstraint& c : problem.path) {
-    violation_tol = std::min(violation_tol, c.tolerance / c.scale);
-  }
-  if (!std::isfinite(violation_tol)) {
-    violation_tol = options.multipliers.violation_tol;
+    nlp.inequalities = [&](const VecX& x) { return point(x).g; };
   }
 
   MissionNlpResult r;
-  const VecX x0 = ev.to_scaled(initial);
   const auto record = [&](int iteration, const VecX& x, const nlp::OuterIterate* outer) {
     MissionIterate it;
     it.iteration = iteration;
@@ -367,57 +456,32 @@ MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOp
       it.inner_message = outer->inner_message;
     }
     // The iterate's evaluation; re-running at a point already cached costs nothing.
-    it.point = ev.at(x).eval;
+    it.point = point(x).eval;
     it.simulations = ev.simulations();
     r.iterations.push_back(it);
     if (progress) {
       progress(r.iterations.back());
     }
   };
+  const VecX x0 = ev.to_scaled(initial);
   record(0, x0, nullptr);
+  r.nlp = run_solver(nlp, x0, options, violation_tolerance(problem, options), record);
 
-  if (options.method == "multipliers") {
-    nlp::MultiplierOptions mo = options.multipliers;
-    mo.violation_tol = violation_tol;
-    int outer = 0;
-    mo.on_outer = [&](const nlp::OuterIterate& o, const VecX& x) { record(++outer, x, &o); };
-    nlp::UnconstrainedOptions io = options.inner;
-    io.max_evaluations = std::min(io.max_evaluations, options.max_simulations);
-    const std::unique_ptr<nlp::UnconstrainedMinimiser> inner =
-        nlp::make_minimiser(options.minimiser, io, "solver.minimiser");
-    r.nlp = nlp::solve_method_of_multipliers(nlp, x0, *inner, mo);
-  } else if (options.method.rfind("nlopt:", 0) == 0) {
-    // One history row per gradient evaluation (SLSQP: per major iterate).
-    int iteration = 0;
-    VecX last = x0;
-    const std::function<void(const VecX&)> on_gradient = [&](const VecX& x) {
-      if (x != last) {
-        record(++iteration, x, nullptr);
-        last = x;
-      }
-    };
-    r.nlp = nlp::solve_with_nlopt(nlp, x0, options.method.substr(6), options.inner.x_tol,
-                             violation_tol, options.max_simulations, options.inner.differences,
-                             on_gradient);
-    if (r.nlp.x != last) {
-      record(++iteration, r.nlp.x, nullptr);
-    }
-  } else {
-    throw InputError("solver.method", "unknown method '" + options.method +
-                                          "': expected multipliers or nlopt:<ALGORITHM>");
-  }
-
-  const Point& best = ev.at(r.nlp.x);
-  r.values_si = best.eval.values_si;
-  r.best = best.eval;
-  r.run = best.run;
+  const Point& chosen = best.point();
+  r.values_si = chosen.eval.values_si;
+  r.best = chosen.eval;
+  r.run = chosen.run;
   r.simulations = ev.simulations();
-  const bool within = best.eval.max_violation <= 1.0;
+  const bool within = chosen.eval.max_violation <= 1.0;
   r.converged = r.nlp.converged && within;
   r.message = r.nlp.message;
+  if (best.x() != r.nlp.x) {
+    r.message += fmt::format("; returned run {}, the best point flown, not the solver's last point",
+                             chosen.eval.simulation);
+  }
   if (!within) {
     r.message += fmt::format("; constraints NOT met: largest violation {:.3g} x its tolerance",
-                             best.eval.max_violation);
+                             chosen.eval.max_violation);
   }
   r.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -139,14 +139,15 @@ struct MissionIterate {
   std::string inner_message;      ///< why the inner minimisation stopped
 };
 
-/// The outcome.
+/// The outcome. values_si, best and run are those of the best point flown (see
+/// solve_mission_nlp), which need not be the point the solver stopped at (nlp.x).
 struct MissionNlpResult {
   bool converged = false;
   std::string message;
-  std::vector<double> values_si;          ///< optimal design values
+  std::vector<double> values_si;          ///< design values of the best point flown
   MissionEvaluation best;                 ///< evaluation at values_si
   sim::RunResult run;                     ///< the run at values_si
-  nlp::NlpResult nlp;                          ///< the scaled NLP's result (multipliers etc.)
+  nlp::NlpResult nlp;                     ///< the scaled NLP's result (its end point, multipliers)
   std::vector<MissionIterate> iterations; ///< one per outer iteration
   int simulations = 0;                    ///< runs used
   double wall_time_s = 0.0;
@@ -184,6 +185,12 @@ using MissionProgress = std::function<void(const MissionIterate&)>;
 /// objective +-value / scale, and each constraint (value - target) / scale; the outer loop
 /// stops when every |violation| <= its tolerance and the multipliers settle. Runs are cached
 /// per decision vector, so objective and constraints at one x cost one simulation.
+///
+/// Returns the best point flown, whatever point the solver ends at: among all runs of the
+/// solve (iterates, line-search trials, difference points) within every constraint tolerance
+/// (max_violation <= 1), the one with the best objective; when no run is, the one with the
+/// smallest max_violation. `converged` needs the solver's own test and that point within the
+/// tolerances; the message says when the point is not the solver's last one.
 MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOptions& options,
                                    const MissionProgress& progress = {});
 
