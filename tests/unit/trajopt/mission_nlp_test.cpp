@@ -1,5 +1,5 @@
 /// The trajectory NLP's outcome on a problem whose "simulation" is a formula: which of the
-/// evaluated points it returns (the best one).
+/// evaluated points it returns (the best one), and the run budget over the whole solve.
 
 #include <gtest/gtest.h>
 
@@ -114,6 +114,26 @@ TEST(MissionNlpBestPoint, WithoutAFeasiblePointTheLeastInfeasibleIsReturned) {
     o.method = method;
     const MissionNlpResult r = solve_mission_nlp(p, o);
     EXPECT_FALSE(r.converged);
+    expect_returns_the_best(r, flown);
+  }
+}
+
+TEST(MissionNlpRunBudget, BoundsTheRunsOfTheWholeSolve) {
+  // Each method needs more runs than this for the circle problem (multipliers ~100 over
+  // several outer iterations, SLSQP ~40 with its central differences).
+  constexpr int k_budget = 15;
+  for (const std::string method : {"multipliers", "nlopt:LD_SLSQP"}) {
+    SCOPED_TRACE(method);
+    std::vector<Flown> flown;
+    const MissionNlp p = circle_problem(flown, -2.0, 2.0);
+    MissionNlpOptions o;
+    o.method = method;
+    o.max_simulations = k_budget;
+    const MissionNlpResult r = solve_mission_nlp(p, o);
+    EXPECT_LE(static_cast<int>(flown.size()), k_budget);
+    EXPECT_EQ(r.simulations, static_cast<int>(flown.size()));
+    EXPECT_FALSE(r.converged);
+    EXPECT_NE(r.message.find("budget"), std::string::npos) << r.message;
     expect_returns_the_best(r, flown);
   }
 }

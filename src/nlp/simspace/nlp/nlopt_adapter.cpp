@@ -1,6 +1,7 @@
 #include "simspace/nlp/nlopt_adapter.hpp"
 
 #include <cmath>
+#include <exception>
 #include <functional>
 #include <nlopt.hpp>
 #include <vector>
@@ -21,6 +22,25 @@ nlopt::algorithm algorithm_by_name(const std::string& name, const std::string& k
   return static_cast<nlopt::algorithm>(a);
 }
 
+/// The first exception thrown by a callback. NLopt's C++ interface turns any exception of a
+/// callback into a forced stop with the result FAILURE and drops it; the callbacks keep it
+/// here, and `run` throws it again once NLopt has returned, so that errors of the functions
+/// (a rejected input, a caller's stop) reach the caller as they would from any other solver.
+struct CallbackError {
+  std::exception_ptr error;
+
+  /// Calls `body`; an exception is kept and NLopt told to stop.
+  template <typename Body>
+  auto guard(Body&& body) -> decltype(body()) {
+    try {
+      return body();
+    } catch (...) {
+      if (!error) error = std::current_exception();
+      throw nlopt::forced_stop();
+    }
+  }
+};
+
 /// What the objective callback needs; lives on the caller's stack during optimize().
 struct ObjectiveData {
   const ScalarFunction* f;
@@ -30,10 +50,10 @@ struct ObjectiveData {
   VecX x, grad;
   DifferenceScheme scheme{};
   const std::function<void(const VecX&)>* on_gradient = nullptr;
+  CallbackError* errors = nullptr;
 };
 
-double objective_callback(unsigned n, const double* x, double* grad, void* data) {
-  auto* d = static_cast<ObjectiveData*>(data);
+double objective_value(unsigned n, const double* x, double* grad, ObjectiveData* d) {
   d->x = Eigen::Map<const VecX>(x, n);
   const double fx = (*d->f)(d->x);
   ++d->evaluations;
@@ -48,6 +68,11 @@ double objective_callback(unsigned n, const double* x, double* grad, void* data)
   return fx;
 }
 
+double objective_callback(unsigned n, const double* x, double* grad, void* data) {
+  auto* d = static_cast<ObjectiveData*>(data);
+  return d->errors->guard([&] { return objective_value(n, x, grad, d); });
+}
+
 /// A vector constraint c(x) (scaled by `sign`) for NLopt's mconstraint interface.
 struct ConstraintData {
   const VectorFunction* c;
@@ -55,11 +80,11 @@ struct ConstraintData {
   const VecX* lower = nullptr;
   const VecX* upper = nullptr;
   DifferenceScheme scheme{};
+  CallbackError* errors = nullptr;
 };
 
-void constraint_callback(unsigned m, double* result, unsigned n, const double* x, double* grad,
-                         void* data) {
-  auto* d = static_cast<ConstraintData*>(data);
+void constraint_value(unsigned m, double* result, unsigned n, const double* x, double* grad,
+                      const ConstraintData* d) {
   const VecX xv = Eigen::Map<const VecX>(x, n);
   const VecX cx = (*d->c)(xv);
   Eigen::Map<VecX>(result, m) = d->sign * cx;
@@ -72,21 +97,32 @@ void constraint_callback(unsigned m, double* result, unsigned n, const double* x
   }
 }
 
+void constraint_callback(unsigned m, double* result, unsigned n, const double* x, double* grad,
+                         void* data) {
+  const auto* d = static_cast<const ConstraintData*>(data);
+  d->errors->guard([&] { constraint_value(m, result, n, x, grad, d); });
+}
+
 std::vector<double> to_std(const VecX& v) {
   return {v.data(), v.data() + v.size()};
 }
 
 /// Runs `o` from x (in/out); returns the NLopt result code and a message. NLopt signals some
-/// outcomes (round-off limited, forced stop) by exceptions; they are outcomes here.
-std::pair<nlopt::result, std::string> run(nlopt::opt& o, std::vector<double>& x, double& fx) {
+/// outcomes (round-off limited, forced stop) by exceptions; they are outcomes here. An
+/// exception a callback kept in `errors` is thrown again.
+std::pair<nlopt::result, std::string> run(nlopt::opt& o, std::vector<double>& x, double& fx,
+                                          const CallbackError& errors) {
+  std::pair<nlopt::result, std::string> outcome;
   try {
     const nlopt::result res = o.optimize(x, fx);
-    return {res, nlopt_result_to_string(static_cast<nlopt_result>(res))};
+    outcome = {res, nlopt_result_to_string(static_cast<nlopt_result>(res))};
   } catch (const nlopt::roundoff_limited&) {
-    return {nlopt::ROUNDOFF_LIMITED, "ROUNDOFF_LIMITED"};
+    outcome = {nlopt::ROUNDOFF_LIMITED, "ROUNDOFF_LIMITED"};
   } catch (const std::runtime_error& e) {  // nlopt::failure and friends
-    return {nlopt::FAILURE, e.what()};
+    outcome = {nlopt::FAILURE, e.what()};
   }
+  if (errors.error) std::rethrow_exception(errors.error);
+  return outcome;
 }
 
 }  // namespace
@@ -107,7 +143,9 @@ UnconstrainedResult NloptMinimiser::do_minimise(const ScalarFunction& f, const V
                                                 const VecX& lower, const VecX& upper) const {
   const auto n = static_cast<unsigned>(x0.size());
   nlopt::opt o(algorithm_by_name(algorithm_, "nlp.minimiser"), n);
-  ObjectiveData data{&f, &lower, &upper, 0, VecX(n), VecX(n), options().differences};
+  CallbackError errors;
+  ObjectiveData data{&f, &lower, &upper, 0, VecX(n), VecX(n), options().differences, nullptr,
+                     &errors};
   o.set_min_objective(objective_callback, &data);
   o.set_lower_bounds(to_std(lower));
   o.set_upper_bounds(to_std(upper));
@@ -116,7 +154,7 @@ UnconstrainedResult NloptMinimiser::do_minimise(const ScalarFunction& f, const V
   o.set_maxeval(options().max_evaluations);
   std::vector<double> x = to_std(x0);
   double fx = 0.0;
-  const auto [res, message] = run(o, x, fx);
+  const auto [res, message] = run(o, x, fx, errors);
   UnconstrainedResult r;
   r.x = Eigen::Map<const VecX>(x.data(), n);
   r.f = f(r.x);
@@ -140,13 +178,14 @@ NlpResult solve_with_nlopt(const NlpProblem& problem, const VecX& x0, const std:
   const VecX start = project_to_bounds(x0, lower, upper);
   const auto n = static_cast<unsigned>(problem.n);
   nlopt::opt o(algorithm_by_name(algorithm, "nlp.algorithm"), n);
+  CallbackError errors;
   ObjectiveData data{&problem.objective, &lower, &upper, 0, VecX(n), VecX(n), differences,
-                     &on_gradient};
+                     &on_gradient, &errors};
   o.set_min_objective(objective_callback, &data);
   o.set_lower_bounds(to_std(lower));
   o.set_upper_bounds(to_std(upper));
-  ConstraintData eq{&problem.equalities, 1.0, &lower, &upper, differences};
-  ConstraintData ineq{&problem.inequalities, -1.0, &lower, &upper, differences};
+  ConstraintData eq{&problem.equalities, 1.0, &lower, &upper, differences, &errors};
+  ConstraintData ineq{&problem.inequalities, -1.0, &lower, &upper, differences, &errors};
   const Eigen::Index n_h = evaluate_equalities(problem, start).size();
   const Eigen::Index n_g = evaluate_inequalities(problem, start).size();
   if (n_h > 0) {
@@ -162,7 +201,7 @@ NlpResult solve_with_nlopt(const NlpProblem& problem, const VecX& x0, const std:
   o.set_maxeval(max_evaluations);
   std::vector<double> x = to_std(start);
   double fx = 0.0;
-  const auto [res, message] = run(o, x, fx);
+  const auto [res, message] = run(o, x, fx, errors);
   NlpResult r;
   r.x = Eigen::Map<const VecX>(x.data(), n);
   r.objective = problem.objective(r.x);

@@ -38,7 +38,8 @@ class NloptMinimiser final : public UnconstrainedMinimiser {
 /// evaluation of the objective: once per major iterate of SLSQP-like methods. The returned
 /// multipliers are empty (NLopt does not report them); `outer` is 1 and `inner_evaluations`
 /// counts objective evaluations. Throws InputError for an invalid problem or an unknown
-/// algorithm name (key "nlp.algorithm").
+/// algorithm name (key "nlp.algorithm"). An exception thrown by the objective or a constraint
+/// stops the solve and reaches the caller unchanged (also from NloptMinimiser).
 NlpResult solve_with_nlopt(const NlpProblem& problem, const VecX& x0, const std::string& algorithm,
                            double x_tol = 1e-12, double constraint_tol = 1e-10,
                            int max_evaluations = 20000, const DifferenceScheme& differences = {},

@@ -358,6 +358,34 @@ MissionEvaluation evaluate_mission(const MissionNlp& problem,
 
 namespace {
 
+/// Thrown by the simulation of a solve whose run budget is spent. Not a std::exception, so
+/// that no solver mistakes it for a failure of its own; solve_mission_nlp catches it.
+struct RunBudgetExhausted {};
+
+/// `problem` whose simulation counts its runs in `runs` and throws RunBudgetExhausted instead
+/// of starting run max_runs + 1.
+MissionNlp with_run_budget(const MissionNlp& problem, int max_runs, int& runs) {
+  MissionNlp budgeted = problem;
+  budgeted.simulate = [&problem, max_runs, &runs](const std::vector<double>& values) {
+    if (runs >= max_runs) throw RunBudgetExhausted{};
+    ++runs;
+    return problem.simulate(values);
+  };
+  return budgeted;
+}
+
+/// The NLP result of a solve stopped by its run budget, at the best point flown (scaled x).
+nlp::NlpResult budget_exhausted(const VecX& x, int max_runs, int outer_iterations) {
+  nlp::NlpResult r;
+  r.x = x;
+  r.outer = outer_iterations;
+  r.converged = false;
+  r.message = fmt::format(
+      "run budget exhausted: the {} runs of solver.max_runs were spent before convergence",
+      max_runs);
+  return r;
+}
+
 /// One violation tolerance for the scaled NLP: the tightest tolerance / scale (the solver's
 /// own default when there are no constraints).
 double violation_tolerance(const MissionNlp& problem, const MissionNlpOptions& options) {
@@ -417,8 +445,13 @@ nlp::NlpResult run_solver(const nlp::NlpProblem& nlp, const VecX& x0,
 MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOptions& options,
                                    const MissionProgress& progress) {
   validate(problem);
+  if (options.max_simulations < 1) {
+    throw InputError("solver.max_runs", "expected a run budget >= 1");
+  }
   const auto t0 = std::chrono::steady_clock::now();
-  Evaluator ev(problem);
+  int runs = 0;
+  const MissionNlp budgeted = with_run_budget(problem, options.max_simulations, runs);
+  Evaluator ev(budgeted);
   BestPoint best(problem.objective.maximise);
   // Every evaluation the solvers ask for passes here, so that each point flown is offered.
   const auto point = [&](const VecX& x) -> const Point& {
@@ -465,7 +498,12 @@ MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOp
   };
   const VecX x0 = ev.to_scaled(initial);
   record(0, x0, nullptr);
-  r.nlp = run_solver(nlp, x0, options, violation_tolerance(problem, options), record);
+  try {
+    r.nlp = run_solver(nlp, x0, options, violation_tolerance(problem, options), record);
+  } catch (const RunBudgetExhausted&) {
+    r.nlp = budget_exhausted(best.x(), options.max_simulations,
+                             static_cast<int>(r.iterations.size()) - 1);
+  }
 
   const Point& chosen = best.point();
   r.values_si = chosen.eval.values_si;

@@ -117,7 +117,11 @@ struct MissionNlpOptions {
   std::string minimiser = "bfgs";  ///< inner minimiser (make_minimiser names)
   nlp::MultiplierOptions multipliers;   ///< outer loop; violation_tol is set from the tolerances
   nlp::UnconstrainedOptions inner;      ///< inner minimiser stopping tests
-  int max_simulations = 20000;     ///< budget of runs (NLopt: maxeval)
+  /// Budget of runs of the whole solve, >= 1: every outer iteration and inner minimisation,
+  /// difference points included. When it is spent the solve stops, not converged, at the
+  /// best point flown. (The inner minimisations of the method of multipliers also stop at
+  /// inner.max_evaluations each.)
+  int max_simulations = 20000;
 };
 
 /// One simulated decision vector, as recorded in the history.
