@@ -5,6 +5,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <utility>
+#include <vector>
 #include <string>
 
 #include "simspace/core/constants.hpp"
@@ -12,6 +15,7 @@
 #include "simspace/io/config_loader.hpp"
 #include "simspace/io/mission_loader.hpp"
 #include "simspace/io/mission_problem.hpp"
+#include "simspace/io/quantity.hpp"
 #include "simspace_testing.hpp"
 
 namespace simspace::io {
@@ -122,6 +126,180 @@ TEST(MissionProblem, BadInputIsNamed) {
   expect_error("inner_tol_reduction_above_one",
                k_variables + obj + "solver: {method: multipliers, inner_tol_reduction: 2}\n",
                "inner_tol_reduction");
+}
+
+// ---- A design variable driving several keys ------------------------------------------------
+
+/// A flat-earth mission steered by a pitch table (angles in deg), its dry mass in t, written
+/// into the scratch folder; the problem file `name`.yaml names it and has `variables`.
+fs::path write_table_problem(const std::string& name, const std::string& variables) {
+  const fs::path dir = fs::temp_directory_path() / "simspace_mission_problem_test";
+  fs::create_directories(dir);
+  const fs::path common =
+      testing::source_dir() / "examples" / "optimize" / "flat_earth_common.yaml";
+  std::ofstream(dir / "table_mission.yaml")
+      << "include: ['" << common.string() << "']\n"
+      << "set: {\"vehicle.stages[0].dry.mass\": 1 t}\n"
+      << "phases:\n"
+      << "  - name: burn\n"
+      << "    ignite: [engine]\n"
+      << "    guidance:\n"
+      << "      euler_angles:\n"
+      << "        times: [0 s, 44 s, 88 s, 133 s]\n"
+      << "        yaw: {values: [90, 90, 90, 90], unit: deg}\n"
+      << "        pitch: [70 deg, 50 deg, 30 deg, 10 deg]\n"
+      << "        ends: hold\n"
+      << "    end: {burnout: engine}\n";
+  const fs::path file = dir / (name + ".yaml");
+  std::ofstream(file) << "mission: table_mission.yaml\n"
+                      << variables << "objective: {maximise: v_inertial, at: end}\n";
+  return file;
+}
+
+/// The SI value of the mission key `key` as the parameters last wrote it.
+double applied(const MissionProblem& p, const std::string& key) {
+  ConfigNode tree = p.parameters->tree();
+  return parse_quantity(node_at_path(tree, key, {}).as_string()).value_si;
+}
+
+/// Relative agreement of SI values that went through text at 17 significant digits, a unit
+/// factor and back: two roundings of the division and one of the product, a few ulp.
+constexpr double k_round_trip_rel_tol = 4.0 * std::numeric_limits<double>::epsilon();
+
+const std::string k_pitch = "phases[0].guidance.euler_angles.pitch";
+
+/// Agreement of a key's value with base + coefficient x offset: the values pass through text
+/// at full precision, so only the round-off of that sum of ~1 rad terms (a few 1e-16) remains.
+constexpr double k_key_tol_rad = 1e-15;
+
+/// "[i]" (appended, not literal + std::string: GCC 12 warns falsely on that at -O3).
+std::string fmt_index(int i) {
+  std::string index = "[";
+  index += std::to_string(i);
+  index += "]";
+  return index;
+}
+
+/// The optimised mission of `p` at `values` written as `simspace optimize` writes it, read
+/// back by the mission loader: the text of each key's value after its `set:`.
+class WrittenMission {
+ public:
+  WrittenMission(const MissionProblem& p, const std::vector<double>& values)
+      : dir_(fs::temp_directory_path() / "simspace_mission_problem_test"),
+        text_(optimised_mission_text(p, values, dir_)) {
+    std::ofstream(dir_ / "optimised.yaml") << text_;
+    tree_ = load_config(dir_ / "optimised.yaml");
+  }
+  std::string value(const std::string& key) {
+    return node_at_path(tree_, key, {}).as_string();
+  }
+  const std::string& text() const { return text_; }
+
+ private:
+  fs::path dir_;
+  std::string text_;
+  ConfigNode tree_;
+};
+
+/// The unit of a quantity's text: what follows its last space.
+std::string unit_of(const std::string& value) { return value.substr(value.rfind(' ') + 1); }
+
+TEST(MissionProblemKeys, AnOffsetIsAddedToEveryKeyTimesItsCoefficient) {
+  const auto p = load(write_table_problem(
+      "offset", "design_variables:\n"
+                "  - name: pitch_offset\n"
+                "    keys: ['" + k_pitch + "[1]', {key: '" + k_pitch + "[2]', coefficient: 2},\n"
+                "           {key: '" + k_pitch + "[3]', coefficient: -0.5}]\n"
+                "    mode: offset\n"
+                "    lower: -5 deg\n"
+                "    upper: 5 deg\n"));
+  ASSERT_EQ(p->nlp.variables.size(), 1u);
+  EXPECT_EQ(p->nlp.variables[0].initial, 0.0);  // an offset starts from the mission as written
+  const double offset = 1.5 * constants::k_deg;
+  const trajopt::MissionEvaluation e = trajopt::evaluate_mission(p->nlp, {offset});
+  EXPECT_EQ(e.stop, sim::StopReason::completed);
+  EXPECT_NEAR(applied(*p, k_pitch + "[0]"), 70.0 * constants::k_deg, k_key_tol_rad);  // not driven
+  EXPECT_NEAR(applied(*p, k_pitch + "[1]"), 51.5 * constants::k_deg, k_key_tol_rad);
+  EXPECT_NEAR(applied(*p, k_pitch + "[2]"), 33.0 * constants::k_deg, k_key_tol_rad);
+  EXPECT_NEAR(applied(*p, k_pitch + "[3]"), 9.25 * constants::k_deg, k_key_tol_rad);
+  // The optimised mission sets every driven key, in the mission's unit (deg).
+  WrittenMission written(*p, {offset});
+  const std::vector<std::pair<int, double>> expected = {{1, 51.5}, {2, 33.0}, {3, 9.25}};
+  for (const auto& [node, deg] : expected) {
+    const std::string value = written.value(k_pitch + fmt_index(node));
+    EXPECT_EQ(unit_of(value), "deg") << value;
+    EXPECT_NEAR(parse_quantity(value).value_si, deg * constants::k_deg, k_key_tol_rad) << value;
+  }
+  EXPECT_EQ(written.text().find(k_pitch + "[0]"), std::string::npos) << written.text();
+}
+
+TEST(MissionProblemKeys, AValueIsWrittenIntoEveryKeyTimesItsCoefficient) {
+  const auto p = load(write_table_problem(
+      "value", "design_variables:\n"
+               "  - {name: pitch_mid, keys: ['" + k_pitch + "[1]', '" + k_pitch + "[2]'],\n"
+               "     initial: 40 deg, lower: 0 deg, upper: 90 deg}\n"));
+  EXPECT_DOUBLE_EQ(p->nlp.variables[0].initial, 40.0 * constants::k_deg);
+  (void)trajopt::evaluate_mission(p->nlp, {45.0 * constants::k_deg});
+  EXPECT_NEAR(applied(*p, k_pitch + "[1]"), 45.0 * constants::k_deg, k_key_tol_rad);
+  EXPECT_NEAR(applied(*p, k_pitch + "[2]"), 45.0 * constants::k_deg, k_key_tol_rad);
+}
+
+/// Loading the table problem with `variables` fails with InputError at `line` of the problem
+/// file whose key contains `key`.
+void expect_key_error(const std::string& name, const std::string& variables, int line,
+                      const std::string& key) {
+  const fs::path file = write_table_problem(name, variables);
+  try {
+    load(file);
+    FAIL() << "no error for " << name;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, file.string()) << e.what();
+    EXPECT_EQ(e.where().line, line) << e.what();
+    EXPECT_NE(e.where().key.find(key), std::string::npos) << e.what();
+  }
+}
+
+TEST(MissionProblemKeys, BadKeysAreNamedByFileLineAndKey) {
+  // Keys of different dimensions (an angle and a mass) cannot share one value.
+  expect_key_error("mixed_units",
+                   "design_variables:\n"
+                   "  - name: mixed\n"
+                   "    keys: ['" + k_pitch + "[1]',\n"
+                   "           'vehicle.stages[0].dry.mass']\n"
+                   "    mode: offset\n",
+                   5, "keys[1]");
+  expect_key_error("misspelt_coefficient",
+                   "design_variables:\n"
+                   "  - name: off\n"
+                   "    keys: [{key: '" + k_pitch + "[1]', coeficient: 2}]\n"
+                   "    mode: offset\n",
+                   4, "coeficient");
+  expect_key_error("unknown_mode",
+                   "design_variables:\n"
+                   "  - {name: off, keys: ['" + k_pitch + "[1]'], mode: offest}\n",
+                   3, "mode");
+  expect_key_error("key_and_keys",
+                   "design_variables:\n"
+                   "  - {name: off, key: '" + k_pitch + "[1]', keys: ['" + k_pitch + "[2]']}\n",
+                   3, "keys");
+  // Values that disagree give no initial value of their own.
+  expect_key_error("values_disagree",
+                   "design_variables:\n"
+                   "  - {name: mid, keys: ['" + k_pitch + "[1]', '" + k_pitch + "[2]']}\n",
+                   3, "initial");
+  // A number of a list with one unit for all is not in SI, as the key's values are written.
+  expect_key_error("common_unit_list",
+                   "design_variables:\n"
+                   "  - {name: yaw, key: 'phases[0].guidance.euler_angles.yaw.values[0]',\n"
+                   "     lower: 80 deg, upper: 100 deg}\n",
+                   3, "design_variables[0].key");
+  // One key driven twice would take the value of whichever came last.
+  expect_key_error("key_driven_twice",
+                   "design_variables:\n"
+                   "  - {name: a, key: '" + k_pitch + "[1]'}\n"
+                   "  - {name: b, keys: ['" + k_pitch + "[2]', '" + k_pitch + "[1]'],\n"
+                   "     initial: 40 deg}\n",
+                   4, "keys[1]");
 }
 
 TEST(MissionFileSet, AppliesKeyPathsAfterTheFileAndItsIncludes) {

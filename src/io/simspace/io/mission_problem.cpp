@@ -114,54 +114,9 @@ LooseQuantity loose_quantity(const ConfigNode& node) {
   return LooseQuantity{q.value_si, q.has_unit ? std::optional<Dimension>(q.dim) : std::nullopt};
 }
 
-/// Reads one design variable; `tree` is the mission tree (the key's current value is the
-/// default initial value).
-std::pair<trajopt::DesignVariable, MissionKeyVariable> read_variable(const ConfigNode& node,
-                                                                 ConfigNode& tree) {
-  trajopt::DesignVariable v;
-  MissionKeyVariable k;
-  v.name = node.at("name", "the variable's name").as_string();
-  k.key = node.at("key", "a key path of the mission, e.g. vehicle.payload.mass").as_string();
-  std::optional<Dimension> dim;
-  const auto agree = [&](const LooseQuantity& q, const ConfigNode& where) {
-    if (!q.dim) return;
-    if (dim && !(*dim == *q.dim)) {
-      throw InputError(where.where(), "expected " + describe(*dim) + " like the mission's key " +
-                                          k.key + ", got " + describe(*q.dim));
-    }
-    dim = q.dim;
-  };
-  ConfigNode& target = node_at_path(tree, k.key, node.at("key").where());
-  std::optional<double> mission_value;
-  if (target.is_scalar()) {
-    const LooseQuantity q = loose_quantity(target);
-    agree(q, target);
-    mission_value = q.value_si;
-  } else if (!target.is_null()) {
-    throw InputError(node.at("key").where(),
-                     "the mission's value at " + k.key + " is not a single number");
-  }
-  const auto read = [&](std::string_view key, std::optional<double> fallback) -> double {
-    const ConfigNode* n = node.find(key);
-    if (n == nullptr) {
-      if (!fallback) {
-        throw InputError(SourceLocation{node.where().file, node.where().line,
-                                        node.where().key + "." + std::string(key)},
-                         "missing key '" + std::string(key) + "'" +
-                             (key == "initial" ? " (the mission has no value at " + k.key + ")"
-                                               : std::string()));
-      }
-      return *fallback;
-    }
-    const LooseQuantity q = loose_quantity(*n);
-    agree(q, *n);
-    return q.value_si;
-  };
-  v.initial = read("initial", mission_value);
-  v.lower = read("lower", -k_inf);
-  v.upper = read("upper", k_inf);
-  v.scale = read("scale", 0.0);
-  k.dim = dim.value_or(Dim::dimensionless);
+/// The bounds, initial value and scale of a design variable read by read_variable are
+/// consistent (InputError at the variable otherwise).
+void check_bounds(const ConfigNode& node, const trajopt::DesignVariable& v) {
   if (!(v.lower <= v.upper)) {
     throw InputError(node.at("upper").where(), "upper bound below the lower bound");
   }
@@ -172,6 +127,166 @@ std::pair<trajopt::DesignVariable, MissionKeyVariable> read_variable(const Confi
   if (node.find("scale") != nullptr && !(v.scale > 0.0)) {
     throw InputError(node.at("scale").where(), "expected a scale > 0");
   }
+}
+
+/// The dimension that a design variable's keys and quantities share, fixed by the first of
+/// them written with a unit and checked against each one after.
+class SharedDimension {
+ public:
+  /// Adopts the dimension of `q` (from `source`, e.g. "the mission's key k"), or throws
+  /// InputError at `where` when it differs from the one adopted before.
+  void agree(const LooseQuantity& q, const SourceLocation& where, const std::string& source) {
+    if (!q.dim) return;
+    if (dim_ && !(*dim_ == *q.dim)) {
+      throw InputError(where, "expected " + describe(*dim_) + " like " + source_ + ", got " +
+                                  describe(*q.dim));
+    }
+    if (!dim_) source_ = source;
+    dim_ = q.dim;
+  }
+  Dimension value() const { return dim_.value_or(Dim::dimensionless); }
+
+ private:
+  std::optional<Dimension> dim_;
+  std::string source_;
+};
+
+/// The location of the key `key` below `node` (present or not), for errors about it.
+SourceLocation location_of(const ConfigNode& node, std::string_view key) {
+  return SourceLocation{node.where().file, node.where().line,
+                        node.where().key + "." + std::string(key)};
+}
+
+/// One entry of `keys:`: a key path, or {key: path, coefficient: c}.
+DesignKey read_key_entry(const ConfigNode& entry) {
+  DesignKey k;
+  k.where = entry.where();
+  if (entry.is_scalar()) {
+    k.key = entry.as_string();
+    return k;
+  }
+  if (!entry.is_map()) {
+    fail_at(entry, "expected a mission key path or {key: path, coefficient: number}");
+  }
+  k.key = entry.at("key", "a key path of the mission").as_string();
+  k.coefficient = entry.get_or("coefficient", 1.0);
+  if (!(k.coefficient != 0.0)) {
+    fail_at(entry.at("coefficient"), "expected a coefficient other than 0");
+  }
+  return k;
+}
+
+/// The keys of a design variable: `key: path` or `keys: [entry, ...]` (read_key_entry).
+std::vector<DesignKey> read_keys(const ConfigNode& node) {
+  const ConfigNode* one = node.find("key");
+  const ConfigNode* many = node.find("keys");
+  if (one != nullptr && many != nullptr) {
+    fail_at(*many, "expected key: (one mission key) or keys: (a list of them), not both");
+  }
+  if (one != nullptr) {
+    DesignKey k;
+    k.key = one->as_string();
+    k.where = one->where();
+    return {k};
+  }
+  if (many == nullptr) {
+    throw InputError(location_of(node, "key"),
+                     "missing key 'key' (a key path of the mission, e.g. vehicle.payload.mass; "
+                     "or keys: a list of them)");
+  }
+  std::vector<DesignKey> keys;
+  for (const ConfigNode& entry : many->items()) keys.push_back(read_key_entry(entry));
+  if (keys.empty()) fail_at(*many, "expected at least one mission key");
+  return keys;
+}
+
+/// Throws InputError at the key's entry when it names an element of a list written as
+/// `{values: [...], unit: u}`: its numbers are in u, and a key is written in SI.
+void reject_common_unit_list(ConfigNode& tree, const DesignKey& k) {
+  const std::size_t at = k.key.rfind(".values[");
+  if (at == std::string::npos || k.key.back() != ']') return;
+  const ConfigNode& list = node_at_path(tree, k.key.substr(0, at), k.where);
+  if (list.is_map() && list.has("unit")) {
+    throw InputError(k.where, "the key " + k.key + " is a number of a list with one unit for all; "
+                              "write that list with a unit on each entry, e.g. [90 deg, 80 deg]");
+  }
+}
+
+/// The mission's value at a design key (nullopt when the mission has none there).
+std::optional<LooseQuantity> mission_value(ConfigNode& tree, const DesignKey& k) {
+  reject_common_unit_list(tree, k);
+  ConfigNode& target = node_at_path(tree, k.key, k.where);
+  if (target.is_scalar()) return loose_quantity(target);
+  if (!target.is_null()) {
+    throw InputError(k.where, "the mission's value at " + k.key + " is not a single number");
+  }
+  return std::nullopt;
+}
+
+/// Resolves the keys of `k` in the mission: their common dimension (into `dim`), the base
+/// values of an offset, and the initial value the mission gives the variable (nullopt when
+/// it gives none: a key without a value, or values that differ; `why` says which).
+std::optional<double> read_key_values(MissionKeyVariable& k, ConfigNode& tree,
+                                      SharedDimension& dim, std::string& why) {
+  std::optional<double> initial;
+  bool agree = true;
+  for (DesignKey& key : k.keys) {
+    const std::optional<LooseQuantity> q = mission_value(tree, key);
+    if (q) dim.agree(*q, key.where, "the mission's key " + key.key);
+    if (k.mode == KeyMode::offset) {
+      if (!q) throw InputError(key.where, "an offset needs the mission's value at " + key.key);
+      key.base_si = q->value_si;
+      continue;
+    }
+    if (!q) {
+      why = " (the mission has no value at " + key.key + ")";
+      agree = false;
+      continue;
+    }
+    const double value = q->value_si / key.coefficient;
+    if (initial && *initial != value) {
+      why = " (the mission's values of the keys differ, e.g. at " + key.key + ")";
+      agree = false;
+    }
+    if (!initial) initial = value;
+  }
+  if (k.mode == KeyMode::offset) return 0.0;  // the mission as written
+  return agree ? initial : std::nullopt;
+}
+
+/// Reads one design variable; `tree` is the mission tree (the keys' current values give the
+/// default initial value).
+std::pair<trajopt::DesignVariable, MissionKeyVariable> read_variable(const ConfigNode& node,
+                                                                 ConfigNode& tree) {
+  trajopt::DesignVariable v;
+  MissionKeyVariable k;
+  v.name = node.at("name", "the variable's name").as_string();
+  k.keys = read_keys(node);
+  if (const ConfigNode* mode = node.find("mode")) {
+    k.mode = mode->as_one_of({"value", "offset"}) == "offset" ? KeyMode::offset : KeyMode::value;
+  }
+  SharedDimension dim;
+  std::string why;
+  const std::optional<double> mission_initial = read_key_values(k, tree, dim, why);
+  const auto read = [&](std::string_view key, std::optional<double> fallback) -> double {
+    const ConfigNode* n = node.find(key);
+    if (n == nullptr) {
+      if (!fallback) {
+        throw InputError(location_of(node, key), "missing key '" + std::string(key) + "'" +
+                                                     (key == "initial" ? why : std::string()));
+      }
+      return *fallback;
+    }
+    const LooseQuantity q = loose_quantity(*n);
+    dim.agree(q, n->where(), "the variable's keys");
+    return q.value_si;
+  };
+  v.initial = read("initial", mission_initial);
+  v.lower = read("lower", -k_inf);
+  v.upper = read("upper", k_inf);
+  v.scale = read("scale", 0.0);
+  k.dim = dim.value();
+  check_bounds(node, v);
   return {v, k};
 }
 
@@ -364,17 +479,75 @@ void read_solver(const ConfigNode* node, trajopt::MissionNlpOptions& o) {
   }
 }
 
+/// What a line of the optimised mission adds to the variable's name: nothing for a plain
+/// key, else how the key follows the variable.
+std::string key_comment(const MissionKeyVariable& v, const DesignKey& k) {
+  if (v.mode == KeyMode::value && k.coefficient == 1.0) return "";
+  return fmt::format(" ({}{:.17g} x {})", v.mode == KeyMode::offset ? "mission's value + " : "",
+                     k.coefficient, "the variable");
+}
+
+/// The keys of a variable in summary.json: `key` for one key set to the value, else `keys`
+/// (each with its coefficient) and `mode`.
+void add_keys(nlohmann::json& var, const MissionKeyVariable& v) {
+  if (v.keys.size() == 1 && v.mode == KeyMode::value && v.keys.front().coefficient == 1.0) {
+    var["key"] = v.keys.front().key;
+    return;
+  }
+  nlohmann::json keys = nlohmann::json::array();
+  for (const DesignKey& k : v.keys) keys.push_back({{"key", k.key}, {"coefficient", k.coefficient}});
+  var["keys"] = keys;
+  var["mode"] = v.mode == KeyMode::offset ? "offset" : "value";
+}
+
+/// The value of mission key `k` of variable `v` for the design value `d` [SI].
+double key_value(const MissionKeyVariable& v, const DesignKey& k, double d) {
+  return (v.mode == KeyMode::offset ? k.base_si : 0.0) + k.coefficient * d;
+}
+
+/// The values of every design key for the design values `values_si`, in the order of
+/// key_paths.
+std::vector<double> mission_key_values(const std::vector<MissionKeyVariable>& vars,
+                                       const std::vector<double>& values_si) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < vars.size(); ++i) {
+    for (const DesignKey& k : vars[i].keys) out.push_back(key_value(vars[i], k, values_si.at(i)));
+  }
+  return out;
+}
+
+/// Every design key, variable by variable. Throws InputError at the second entry of a key
+/// that two entries drive (the last would win silently).
+std::vector<std::string> key_paths(const std::vector<MissionKeyVariable>& vars) {
+  std::vector<std::string> keys;
+  for (const MissionKeyVariable& v : vars) {
+    for (const DesignKey& k : v.keys) {
+      if (std::find(keys.begin(), keys.end(), k.key) != keys.end()) {
+        throw InputError(k.where, "the mission key " + k.key + " is driven twice");
+      }
+      keys.push_back(k.key);
+    }
+  }
+  return keys;
+}
+
 }  // namespace
 
 bool has_mission_problem(const ConfigNode& root) { return root.has("mission"); }
 
+std::vector<double> key_values(const MissionProblem& problem, const std::vector<double>& values_si) {
+  return mission_key_values(problem.keys, values_si);
+}
+
 std::shared_ptr<sim::MissionConfig> build_with_values(const MissionProblem& problem,
                                                       const std::vector<double>& values_si) {
   ConfigNode tree = problem.mission_tree;
-  for (std::size_t i = 0; i < problem.keys.size(); ++i) {
-    const SourceLocation where{problem.problem_file.string(), 0, problem.keys[i].key};
-    ConfigNode& node = node_at_path(tree, problem.keys[i].key, where);
-    node.merge(ConfigNode::make_scalar(fmt::format("{:.17g}", values_si.at(i)), where));
+  const std::vector<std::string> keys = key_paths(problem.keys);
+  const std::vector<double> values = key_values(problem, values_si);
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const SourceLocation where{problem.problem_file.string(), 0, keys[i]};
+    ConfigNode& node = node_at_path(tree, keys[i], where);
+    node.merge(ConfigNode::make_scalar(fmt::format("{:.17g}", values[i]), where));
   }
   return build_mission(tree, problem.shared.get());
 }
@@ -418,13 +591,12 @@ std::shared_ptr<MissionProblem> load_mission_problem(const ConfigNode& root,
   // The design keys as handles on the mission; the phases of the mission, for `at:` and
   // `phases:`, from its build with the initial values (which also checks that every design key
   // is one the mission reads, and leaves the first evaluation nothing to build).
-  std::vector<std::string> keys;
-  for (const MissionKeyVariable& k : p->keys) keys.push_back(k.key);
-  p->parameters = std::make_shared<MissionParameters>(p->mission_tree, std::move(keys),
+  p->parameters = std::make_shared<MissionParameters>(p->mission_tree, key_paths(p->keys),
                                                       problem_file.string(), p->shared);
   std::vector<double> initial;
   for (const trajopt::DesignVariable& v : p->nlp.variables) initial.push_back(v.initial);
-  const std::shared_ptr<const sim::MissionConfig> mission = p->parameters->apply(initial);
+  const std::shared_ptr<const sim::MissionConfig> mission =
+      p->parameters->apply(key_values(*p, initial));
   std::set<std::string> phases;
   for (const auto& phase : mission->phases) phases.insert(phase.name);
 
@@ -436,8 +608,8 @@ std::shared_ptr<MissionProblem> load_mission_problem(const ConfigNode& root,
   read_solver(root.find("solver"), p->options);
 
   MissionParameters* parameters = p->parameters.get();
-  p->nlp.simulate = [parameters](const std::vector<double>& values) {
-    const sim::FlightModel model(parameters->apply(values));
+  p->nlp.simulate = [parameters, vars = p->keys](const std::vector<double>& values) {
+    const sim::FlightModel model(parameters->apply(mission_key_values(vars, values)));
     return sim::run_mission(model);
   };
   trajopt::validate(p->nlp);
@@ -455,8 +627,11 @@ std::string optimised_mission_text(const MissionProblem& p, const std::vector<do
   out << "include: [\"" << fs::relative(mission, here).generic_string() << "\"]\n";
   out << "set:\n";
   for (std::size_t i = 0; i < p.keys.size(); ++i) {
-    out << "  \"" << p.keys[i].key << "\": " << quantity_text(values.at(i), p.keys[i].dim)
-        << "   # " << p.nlp.variables[i].name << "\n";
+    const MissionKeyVariable& v = p.keys[i];
+    for (const DesignKey& k : v.keys) {
+      out << "  \"" << k.key << "\": " << quantity_text(key_value(v, k, values.at(i)), v.dim)
+          << "   # " << p.nlp.variables[i].name << key_comment(v, k) << "\n";
+    }
   }
   return out.str();
 }
@@ -541,13 +716,14 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
   for (std::size_t i = 0; i < p.keys.size(); ++i) {
     const trajopt::DesignVariable& v = p.nlp.variables[i];
     const Dimension& d = p.keys[i].dim;
-    vars.push_back({{"name", v.name},
-                    {"key", p.keys[i].key},
-                    {"unit", unit_label(d)},
+    nlohmann::json var = {{"name", v.name},
+                          {"unit", unit_label(d)},
                     {"initial", to_display(v.initial, d)},
                     {"optimum", to_display(r.values_si[i], d)},
                     {"lower", to_display(v.lower, d)},
-                    {"upper", to_display(v.upper, d)}});
+                          {"upper", to_display(v.upper, d)}};
+    add_keys(var, p.keys[i]);
+    vars.push_back(var);
   }
   j["design_variables"] = vars;
   const trajopt::MissionObjective& o = p.nlp.objective;
@@ -592,7 +768,7 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
   j["inequality_multipliers"] = std::vector<double>(r.nlp.inequality_multipliers.data(),
                                                     r.nlp.inequality_multipliers.data() +
                                                         r.nlp.inequality_multipliers.size());
-  j["optimum_run"] = run_summary(*p.parameters->apply(r.values_si), r.run);
+  j["optimum_run"] = run_summary(*p.parameters->apply(key_values(p, r.values_si)), r.run);
   std::ofstream out(dir / "summary.json");
   out << j.dump(2) << "\n";
   return j;

@@ -25,10 +25,26 @@
 
 namespace simspace::io {
 
-/// A design variable bound to a mission key.
+/// One mission key driven by a design variable.
+struct DesignKey {
+  std::string key;           ///< key path in the mission, e.g. "phases[1].guidance.pitch_kick.angle"
+  double coefficient = 1.0;  ///< plain number: the key moves by coefficient x the design value
+  double base_si = 0.0;      ///< the mission's value of the key [SI] (used by KeyMode::offset)
+  SourceLocation where;      ///< the key's entry in the problem file
+};
+
+/// How a design value d becomes the values of its keys (docs/optimization.md).
+enum class KeyMode {
+  value,   ///< key = coefficient x d
+  offset,  ///< key = the mission's value of the key + coefficient x d
+};
+
+/// A design variable bound to one or several mission keys of one dimension: `key:` is one
+/// key with coefficient 1, `keys:` a list of them.
 struct MissionKeyVariable {
-  std::string key;      ///< key path in the mission, e.g. "phases[1].guidance.pitch_kick.angle"
-  Dimension dim;        ///< dimension of its value (from the mission's value or the bounds)
+  std::vector<DesignKey> keys;    ///< at least one, each key at most once in a problem
+  KeyMode mode = KeyMode::value;
+  Dimension dim;                  ///< of the variable and of every key (mission values, bounds)
 };
 
 /// A loaded problem: the NLP (whose `simulate` flies the mission) and what is needed to
@@ -37,7 +53,7 @@ struct MissionProblem {
   std::filesystem::path problem_file;
   std::filesystem::path mission_file;  ///< the mission the problem names
   ConfigNode mission_tree;             ///< the mission as the optimisation flies it (with `runs.set`)
-  std::vector<MissionKeyVariable> keys;  ///< one per design variable
+  std::vector<MissionKeyVariable> keys;  ///< one per design variable, in their order
   trajopt::MissionNlp nlp;
   trajopt::MissionNlpOptions options;
   int runs_dof = 0;  ///< the dof of the optimisation's runs (3 or 6; 0: as the mission says)
@@ -57,6 +73,10 @@ bool has_mission_problem(const ConfigNode& root);
 /// caller calls root.require_all_used(). Bad input throws InputError (file, line, key).
 std::shared_ptr<MissionProblem> load_mission_problem(const ConfigNode& root,
                                                      const std::filesystem::path& problem_file);
+
+/// The values of the mission keys for the design values `values_si` (SI), key by key in the
+/// order of `problem.keys` and their `keys`: what the parameter handles are given.
+std::vector<double> key_values(const MissionProblem& problem, const std::vector<double>& values_si);
 
 /// The mission with `values_si` written into the design keys, built (as `simspace run`
 /// would build it from that tree).
