@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -316,6 +317,25 @@ EulerAngleTable::EulerAngleTable(EulerAngleTableConfig config) : config_(std::mo
   for (std::size_t k = 0; k < config_.angles_rad.size(); ++k) {
     require_finite(config_.angles_rad[k], fmt::format("euler_angle_table.angles_rad[{}]", k));
   }
+  if (config_.method == interp::Method::linear) {
+    return;
+  }
+  if (config_.times_s.size() < interp::min_points(config_.method)) {
+    throw InputError("euler_angle_table.method",
+                     fmt::format("{} needs at least {} breakpoints, got {}",
+                                 interp::to_string(config_.method),
+                                 interp::min_points(config_.method), config_.times_s.size()));
+  }
+  // The ends policy is applied by locate; the tables only ever see times inside their range.
+  const interp::Axis time{"time", "s", config_.times_s, interp::Extrapolation::clamp};
+  constexpr const char* k_names[] = {"euler_angle_table.angle0", "euler_angle_table.angle1",
+                                     "euler_angle_table.angle2"};
+  for (int axis = 0; axis < 3; ++axis) {
+    std::vector<double> values;
+    for (const Vec3& a : config_.angles_rad) values.push_back(a[axis]);
+    tables_.emplace_back(k_names[axis], std::array<interp::Axis, 1>{time}, std::move(values),
+                         config_.method, "rad");
+  }
 }
 
 AttitudeCommand EulerAngleTable::do_command(const GuidanceInput& in) const {
@@ -323,10 +343,20 @@ AttitudeCommand EulerAngleTable::do_command(const GuidanceInput& in) const {
   const auto& a = config_.angles_rad;
   const TablePoint p =
       locate(t, law_time_s(in, config_.time_origin), config_.ends, "euler_angle_table.times_s");
-  const std::size_t k = p.segment;
-  const Vec3 slope_rad_s = (a[k + 1] - a[k]) / (t[k + 1] - t[k]);
-  const Vec3 angles_rad = a[k] + slope_rad_s * (p.t_s - t[k]);
-  const Vec3 rates_rad_s = p.outside ? Vec3::Zero() : slope_rad_s;
+  Vec3 angles_rad;
+  Vec3 rates_rad_s;
+  if (tables_.empty()) {
+    const std::size_t k = p.segment;
+    rates_rad_s = (a[k + 1] - a[k]) / (t[k + 1] - t[k]);
+    angles_rad = a[k] + rates_rad_s * (p.t_s - t[k]);
+  } else {
+    for (int axis = 0; axis < 3; ++axis) {
+      const interp::Table1D& table = tables_[static_cast<std::size_t>(axis)];
+      angles_rad[axis] = table(p.t_s);
+      rates_rad_s[axis] = table.derivative(p.t_s);
+    }
+  }
+  if (p.outside) rates_rad_s = Vec3::Zero();
   return euler_command(in, config_.sequence, config_.reference, angles_rad, rates_rad_s);
 }
 

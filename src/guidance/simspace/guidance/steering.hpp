@@ -16,6 +16,7 @@
 #include <optional>
 #include <vector>
 
+#include "simspace/math/interp/table.hpp"
 #include "simspace/math/rotations.hpp"
 #include "simspace/math/types.hpp"
 
@@ -258,20 +259,29 @@ struct EulerAngleTableConfig {
   std::vector<double> times_s{};      ///< strictly increasing breakpoints, at least 2 [s]
   std::vector<Vec3> angles_rad{};     ///< angles at each breakpoint, in order of application [rad]
   TableEnds ends = TableEnds::error;  ///< policy outside the table
+  /// Interpolation of each angle between the breakpoints (interp::Table semantics); needs
+  /// interp::min_points(method) breakpoints.
+  interp::Method method = interp::Method::linear;
 };
 
-/// Commanded Euler angles vs time, each angle linearly interpolated between breakpoints (no
-/// wrapping: give continuous angles). Feed-forward rate: the body rates of the segment's
-/// constant Euler rates at the interpolated angles (math::body_rates_from_euler_rates).
+/// Commanded Euler angles vs time, each angle interpolated between breakpoints by the
+/// config's method (linear by default; no wrapping: give continuous angles). Feed-forward
+/// rate: the body rates of the Euler rates (the interpolant's time derivative; for linear the
+/// segment's constant rates) at the interpolated angles (math::body_rates_from_euler_rates).
+/// Outside the table with `ends: hold` the end angles hold and the rate is zero.
 class EulerAngleTable final : public SteeringLaw {
  public:
-  /// Throws InputError("euler_angle_table.times_s" / ".angles_rad") for fewer than 2 points,
-  /// unequal lengths, non-increasing times or non-finite values.
+  /// Throws InputError("euler_angle_table.times_s" / ".angles_rad" / ".method") for fewer
+  /// than 2 points (or than the method needs), unequal lengths, non-increasing times or
+  /// non-finite values.
   explicit EulerAngleTable(EulerAngleTableConfig config);
 
  private:
   AttitudeCommand do_command(const GuidanceInput& in) const override;
   EulerAngleTableConfig config_;
+  /// Yaw, pitch and roll (in order of application) against time for a method other than
+  /// linear; empty for linear, which interpolates the segment directly.
+  std::vector<interp::Table1D> tables_;
 };
 
 /// Config of EulerRateTable.

@@ -122,6 +122,11 @@ std::shared_ptr<const SteeringLaw> read_law(const ModelChoice& c, double azimuth
       e.times_s = times.values_si;
       e.angles_rad = read_triples(p, {"yaw", "pitch", "roll"}, Dim::angle, e.times_s.size());
       e.ends = read_ends(p);
+      e.method = read_method(p, "method", interp::Method::linear);
+      if (const ConfigNode* method = p.find("method")) {
+        // The table's own check of the breakpoints its method needs, at the method's key.
+        return located(*method, [&] { return std::make_shared<EulerAngleTable>(std::move(e)); });
+      }
       return std::make_shared<EulerAngleTable>(std::move(e));
     }
     // euler_rates
