@@ -302,6 +302,45 @@ TEST(MissionProblemKeys, BadKeysAreNamedByFileLineAndKey) {
                    4, "keys[1]");
 }
 
+// ---- The optimised mission in the units of the mission file ---------------------------------
+
+TEST(OptimisedMission, WritesEachKeyInTheUnitOfTheMissionFile) {
+  const fs::path slv3 = testing::source_dir() / "examples" / "optimize" / "slv3_max_payload.yaml";
+  const ConfigNode root = load_config(slv3);
+  root.ignore("name");
+  root.ignore("description");
+  const auto p = load_mission_problem(root, slv3);
+  root.require_all_used();
+  // SI values off the file's round numbers: payload, kick, two pitch rates, coast yaw, pitch.
+  const std::vector<double> values = {34.1789012345678, 9.35123456789 * constants::k_deg,
+                                      -0.0123456789012345, -0.0045678901234567,
+                                      2.37654321, -0.188888888};
+  WrittenMission written(*p, values);
+  const char* keys[] = {"vehicle.items[0].mass", "phases[1].guidance.pitch_kick.angle",
+                        "phases[5].guidance.pitch_rate.rate", "phases[7].guidance.pitch_rate.rate",
+                        "phases[8].guidance.hold_attitude.yaw",
+                        "phases[8].guidance.hold_attitude.pitch"};
+  const char* units[] = {"kg", "deg", "deg/s", "deg/s", "deg", "deg"};
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const std::string value = written.value(keys[i]);
+    SCOPED_TRACE(value);
+    const Quantity q = parse_quantity(value);
+    EXPECT_EQ(unit_of(value), units[i]);
+    EXPECT_NEAR(q.value_si, values[i], k_round_trip_rel_tol * std::abs(values[i]));
+  }
+}
+
+TEST(OptimisedMission, KeepsATonneInTonnes) {
+  const auto p = load(write_table_problem(
+      "tonnes", "design_variables:\n"
+                "  - {name: dry, key: 'vehicle.stages[0].dry.mass', lower: 0.9 t, upper: 1.1 t}\n"));
+  const double dry_kg = 1012.3456789012345;
+  WrittenMission written(*p, {dry_kg});
+  const std::string value = written.value("vehicle.stages[0].dry.mass");
+  EXPECT_EQ(unit_of(value), "t") << value;
+  EXPECT_NEAR(parse_quantity(value).value_si, dry_kg, k_round_trip_rel_tol * dry_kg) << value;
+}
+
 TEST(MissionFileSet, AppliesKeyPathsAfterTheFileAndItsIncludes) {
   const fs::path dir = fs::temp_directory_path() / "simspace_set_test";
   fs::create_directories(dir);

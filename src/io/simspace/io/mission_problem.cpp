@@ -70,26 +70,35 @@ double written_objective(const MissionProblem& p, double value) {
   return o.design_variable >= 0 ? value : written(o.value.column, value);
 }
 
-/// The text of an SI value of dimension `dim` in a mission file: angles in degrees.
+/// The text of an SI value of dimension `dim` in a mission file when no unit was written for
+/// it: angles in degrees, other quantities in SI. Full precision ({} is the shortest decimal
+/// that reads back as the same double).
 std::string quantity_text(double value_si, const Dimension& dim) {
   if (dim == Dim::angle) {
-    return fmt::format("{:.12g} deg", value_si / k_deg);
+    return fmt::format("{} deg", value_si / k_deg);
   }
   if (dim == Dim::dimensionless) {
-    return fmt::format("{:.15g}", value_si);
+    return fmt::format("{}", value_si);
   }
   if (dim == Dim::frequency) {
-    return fmt::format("{:.15g} Hz", value_si);
+    return fmt::format("{} Hz", value_si);
   }
   // The SI unit's spelling, if the unit grammar reads it back; else the plain SI number (which
   // mission files take as SI).
   const std::string unit = si_unit(dim);
   try {
     (void)parse_unit(unit);
-    return fmt::format("{:.15g} {}", value_si, unit);
+    return fmt::format("{} {}", value_si, unit);
   } catch (const InputError&) {
-    return fmt::format("{:.15g}", value_si);
+    return fmt::format("{}", value_si);
   }
+}
+
+/// The text of an SI value in `unit` (a unit expression the mission file used), at full
+/// precision; quantity_text(value, dim) when `unit` is "".
+std::string quantity_text(double value_si, const Dimension& dim, const std::string& unit) {
+  if (unit.empty()) return quantity_text(value_si, dim);
+  return fmt::format("{} {}", value_si / parse_unit(unit).factor_to_si, unit);
 }
 
 std::string unit_label(const Dimension& dim) {
@@ -107,11 +116,13 @@ double to_display(double value_si, const Dimension& dim) {
 struct LooseQuantity {
   double value_si = 0.0;
   std::optional<Dimension> dim;
+  std::string unit;  ///< the unit as written, "" for a plain number
 };
 
 LooseQuantity loose_quantity(const ConfigNode& node) {
   const Quantity q = parse_quantity(node.as_string(), node.where());
-  return LooseQuantity{q.value_si, q.has_unit ? std::optional<Dimension>(q.dim) : std::nullopt};
+  return LooseQuantity{q.value_si, q.has_unit ? std::optional<Dimension>(q.dim) : std::nullopt,
+                       unit_text(node.as_string(), node.where())};
 }
 
 /// The bounds, initial value and scale of a design variable read by read_variable are
@@ -233,6 +244,7 @@ std::optional<double> read_key_values(MissionKeyVariable& k, ConfigNode& tree,
   for (DesignKey& key : k.keys) {
     const std::optional<LooseQuantity> q = mission_value(tree, key);
     if (q) dim.agree(*q, key.where, "the mission's key " + key.key);
+    if (q) key.unit = q->unit;
     if (k.mode == KeyMode::offset) {
       if (!q) throw InputError(key.where, "an offset needs the mission's value at " + key.key);
       key.base_si = q->value_si;
@@ -268,6 +280,7 @@ std::pair<trajopt::DesignVariable, MissionKeyVariable> read_variable(const Confi
   SharedDimension dim;
   std::string why;
   const std::optional<double> mission_initial = read_key_values(k, tree, dim, why);
+  std::string problem_unit;  // the first unit of initial, lower, upper
   const auto read = [&](std::string_view key, std::optional<double> fallback) -> double {
     const ConfigNode* n = node.find(key);
     if (n == nullptr) {
@@ -279,6 +292,7 @@ std::pair<trajopt::DesignVariable, MissionKeyVariable> read_variable(const Confi
     }
     const LooseQuantity q = loose_quantity(*n);
     dim.agree(q, n->where(), "the variable's keys");
+    if (problem_unit.empty() && key != "scale") problem_unit = q.unit;
     return q.value_si;
   };
   v.initial = read("initial", mission_initial);
@@ -286,6 +300,9 @@ std::pair<trajopt::DesignVariable, MissionKeyVariable> read_variable(const Confi
   v.upper = read("upper", k_inf);
   v.scale = read("scale", 0.0);
   k.dim = dim.value();
+  for (DesignKey& key : k.keys) {
+    if (key.unit.empty()) key.unit = problem_unit;
+  }
   check_bounds(node, v);
   return {v, k};
 }
@@ -629,7 +646,7 @@ std::string optimised_mission_text(const MissionProblem& p, const std::vector<do
   for (std::size_t i = 0; i < p.keys.size(); ++i) {
     const MissionKeyVariable& v = p.keys[i];
     for (const DesignKey& k : v.keys) {
-      out << "  \"" << k.key << "\": " << quantity_text(key_value(v, k, values.at(i)), v.dim)
+      out << "  \"" << k.key << "\": " << quantity_text(key_value(v, k, values.at(i)), v.dim, k.unit)
           << "   # " << p.nlp.variables[i].name << key_comment(v, k) << "\n";
     }
   }

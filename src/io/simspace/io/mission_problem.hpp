@@ -31,6 +31,11 @@ struct DesignKey {
   double coefficient = 1.0;  ///< plain number: the key moves by coefficient x the design value
   double base_si = 0.0;      ///< the mission's value of the key [SI] (used by KeyMode::offset)
   SourceLocation where;      ///< the key's entry in the problem file
+  /// The unit the optimised mission writes the key in: the unit of the mission's value of the
+  /// key ("deg/s" for "-2.2 deg/s"); for a plain number or no value, that of the variable's
+  /// initial value or bounds in the problem file; "" when neither has one (then angles in deg,
+  /// other quantities in SI).
+  std::string unit;
 };
 
 /// How a design value d becomes the values of its keys (docs/optimization.md).
@@ -84,8 +89,9 @@ std::shared_ptr<sim::MissionConfig> build_with_values(const MissionProblem& prob
                                                       const std::vector<double>& values_si);
 
 /// The text of a mission file that restates `problem.mission_file` (by `include:`, relative
-/// to `dir`) with the design keys set to `values_si` (a `set:` map, angles in deg): the file
-/// `simspace run` flies.
+/// to `dir`) with the design keys set to `values_si` (a `set:` map): the file `simspace run`
+/// flies. Each key is written in its DesignKey::unit, as the shortest decimal that reads back
+/// as the same double in that unit (within an ulp or two in SI after the unit's factor).
 std::string optimised_mission_text(const MissionProblem& problem,
                                    const std::vector<double>& values_si,
                                    const std::filesystem::path& dir);

@@ -302,7 +302,15 @@ Unit parse_unit(std::string_view text, const SourceLocation& where) {
   return UnitReader(trim(text), text, where).read();
 }
 
-Quantity parse_quantity(std::string_view text, const SourceLocation& where) {
+namespace {
+
+/// The number of a quantity's text and the unit expression after it ("" for none).
+struct QuantityParts {
+  double value = 0.0;
+  std::string_view unit;
+};
+
+QuantityParts split_quantity(std::string_view text, const SourceLocation& where) {
   const std::string_view body = trim(text);
   if (body.empty()) {
     throw InputError(where, "expected a number with an optional unit, got an empty string");
@@ -319,13 +327,22 @@ Quantity parse_quantity(std::string_view text, const SourceLocation& where) {
     throw InputError(where,
                      "expected a finite number with an optional unit, got " + in_quotes(text));
   }
-  const std::string_view unit_text =
-      trim(std::string_view(ptr, static_cast<std::size_t>(last - ptr)));
-  if (unit_text.empty()) {
-    return {value, Dim::dimensionless, false};
+  return {value, trim(std::string_view(ptr, static_cast<std::size_t>(last - ptr)))};
+}
+
+}  // namespace
+
+Quantity parse_quantity(std::string_view text, const SourceLocation& where) {
+  const QuantityParts parts = split_quantity(text, where);
+  if (parts.unit.empty()) {
+    return {parts.value, Dim::dimensionless, false};
   }
-  const Unit unit = UnitReader(unit_text, text, where).read();
-  return {value * unit.factor_to_si, unit.dim, true};
+  const Unit unit = UnitReader(parts.unit, text, where).read();
+  return {parts.value * unit.factor_to_si, unit.dim, true};
+}
+
+std::string unit_text(std::string_view text, const SourceLocation& where) {
+  return std::string(split_quantity(text, where).unit);
 }
 
 double parse_quantity(std::string_view text, const Dimension& expected,

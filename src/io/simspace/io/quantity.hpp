@@ -107,6 +107,11 @@ std::optional<double> parse_number(std::string_view text);
 /// text and what was expected.
 Quantity parse_quantity(std::string_view text, const SourceLocation& where = {});
 
+/// The unit expression of a quantity's text as written: "deg/s" for "-0.5 deg/s", "" for a
+/// plain number. Throws InputError at `where` as parse_quantity does for a malformed number
+/// (the unit itself is not checked: parse_unit does that).
+std::string unit_text(std::string_view text, const SourceLocation& where = {});
+
 /// Parses a quantity and checks that it has dimension `expected`; returns the SI value
 /// (radians for angles). A plain number is accepted for any dimension and taken as SI. A unit of
 /// another dimension throws InputError "expected a speed (m/s), got '3 kg' (a mass)".
