@@ -8,6 +8,7 @@
 
 #include <fmt/core.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -133,9 +134,14 @@ nlohmann::json solve_mission(const io::MissionProblem& mission, const OptimizeOp
                    ? "method of multipliers (inner " + mission.options.minimiser + ")"
                    : mission.options.method);
   }
+  std::fflush(stdout);
   const trajopt::MissionNlpResult r = trajopt::solve_mission_nlp(
       mission.nlp, mission.options, [&](const trajopt::MissionIterate& it) {
-        if (!o.quiet) fmt::print("{}\n", io::progress_line(mission, it));
+        if (o.quiet) return;
+        // Line by line also into a file or a pipe (block-buffered by default): a solve that
+        // is killed keeps its progress.
+        fmt::print("{}\n", io::progress_line(mission, it));
+        std::fflush(stdout);
       });
   nlohmann::json j = io::write_mission_optimisation(mission, r, dir);
   if (!o.quiet) print_mission_result(r, j, dir);

@@ -4,12 +4,18 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <thread>
+
+#include <signal.h>
+#include <sys/types.h>
 
 #include "simspace_testing.hpp"
 
@@ -226,6 +232,57 @@ TEST_F(CliTest, OptimizeLevel2FliesTheTrajectoryNlpAndWritesAFlyableMission) {
   }
   const Outcome fly = run_cli(cat("run ", q(dir_ / "out" / "mission.yaml"), " -o ", q(dir_ / "fly")));
   EXPECT_EQ(fly.status, 0) << fly.output;
+}
+
+/// Reads a whole file ("" when it cannot be read).
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A killed optimisation keeps the progress it printed: with stdout redirected to a file, each
+// progress line reaches the file when it is printed, not when a buffer fills or the program
+// exits. The Delta II problem solved by the method of multipliers takes minutes; its first
+// progress line (iteration 0, after one run) is printed within a second of the start.
+TEST_F(CliTest, OptimizeProgressLinesReachAFileWhileTheSolveRuns) {
+  std::string problem = read_text(source_dir() / "examples" / "optimize" / "delta2_max_payload.yaml");
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const std::size_t at = problem.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    problem.replace(at, from.size(), to);
+  };
+  replace("mission: ../delta2/mission.yaml",
+          cat("mission: '", (source_dir() / "examples" / "delta2" / "mission.yaml").string(), "'"));
+  replace("method: \"nlopt:LD_SLSQP\"", "method: multipliers");
+  std::ofstream(dir_ / "slow.yaml") << problem;
+  const fs::path log = dir_ / "progress.txt";
+  // In the background, under a time limit of its own in case this test stops before its kill.
+  const std::string cmd = cat("timeout 300 ", q(cli_path()), " optimize ", q(dir_ / "slow.yaml"),
+                              " -o ", q(dir_ / "out"), " > ", q(log), " 2>&1 & echo $! > ",
+                              q(dir_ / "pid"));
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  // Long enough for a loaded machine to load the problem and fly one run, far shorter than
+  // the solve, whose 8 KB of block-buffered progress would take minutes to appear.
+  constexpr auto k_wait = std::chrono::seconds(15);
+  const auto deadline = std::chrono::steady_clock::now() + k_wait;
+  std::string text;
+  while (std::chrono::steady_clock::now() < deadline) {
+    text = read_text(log);
+    if (text.find("iteration   0") != std::string::npos) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  // Stop it as a user would (timeout passes the signal on), then look again.
+  const pid_t pid = static_cast<pid_t>(std::stol(read_text(dir_ / "pid")));
+  kill(pid, SIGTERM);
+  for (int i = 0; i < 100 && kill(pid, 0) == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  text = read_text(log);
+  EXPECT_NE(text.find("level 2 trajectory NLP"), std::string::npos) << text;
+  EXPECT_NE(text.find("iteration   0"), std::string::npos) << text;
+  EXPECT_EQ(text.find("outputs:"), std::string::npos) << "the solve ended before the kill";
 }
 
 }  // namespace
