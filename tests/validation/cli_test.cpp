@@ -247,7 +247,8 @@ std::string read_text(const fs::path& file) {
 // exits. The Delta II problem solved by the method of multipliers takes minutes; its first
 // progress line (iteration 0, after one run) is printed within a second of the start.
 TEST_F(CliTest, OptimizeProgressLinesReachAFileWhileTheSolveRuns) {
-  std::string problem = read_text(source_dir() / "examples" / "optimize" / "delta2_max_payload.yaml");
+  std::string problem =
+      read_text(source_dir() / "examples" / "optimize" / "delta2_max_payload.yaml");
   const auto replace = [&](const std::string& from, const std::string& to) {
     const std::size_t at = problem.find(from);
     ASSERT_NE(at, std::string::npos) << from;

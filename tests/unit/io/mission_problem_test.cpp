@@ -333,7 +333,8 @@ TEST(OptimisedMission, WritesEachKeyInTheUnitOfTheMissionFile) {
 TEST(OptimisedMission, KeepsATonneInTonnes) {
   const auto p = load(write_table_problem(
       "tonnes", "design_variables:\n"
-                "  - {name: dry, key: 'vehicle.stages[0].dry.mass', lower: 0.9 t, upper: 1.1 t}\n"));
+                "  - {name: dry, key: 'vehicle.stages[0].dry.mass',\n"
+                "     lower: 0.9 t, upper: 1.1 t}\n"));
   const double dry_kg = 1012.3456789012345;
   WrittenMission written(*p, {dry_kg});
   const std::string value = written.value("vehicle.stages[0].dry.mass");

@@ -321,10 +321,10 @@ EulerAngleTable::EulerAngleTable(EulerAngleTableConfig config) : config_(std::mo
     return;
   }
   if (config_.times_s.size() < interp::min_points(config_.method)) {
-    throw InputError("euler_angle_table.method",
-                     fmt::format("{} needs at least {} breakpoints, got {}",
-                                 interp::to_string(config_.method),
-                                 interp::min_points(config_.method), config_.times_s.size()));
+    throw InputError(
+        "euler_angle_table.method",
+        fmt::format("{} needs at least {} breakpoints, got {}", interp::to_string(config_.method),
+                    interp::min_points(config_.method), config_.times_s.size()));
   }
   // The ends policy is applied by locate; the tables only ever see times inside their range.
   const interp::Axis time{"time", "s", config_.times_s, interp::Extrapolation::clamp};

@@ -512,7 +512,9 @@ void add_keys(nlohmann::json& var, const MissionKeyVariable& v) {
     return;
   }
   nlohmann::json keys = nlohmann::json::array();
-  for (const DesignKey& k : v.keys) keys.push_back({{"key", k.key}, {"coefficient", k.coefficient}});
+  for (const DesignKey& k : v.keys) {
+    keys.push_back({{"key", k.key}, {"coefficient", k.coefficient}});
+  }
   var["keys"] = keys;
   var["mode"] = v.mode == KeyMode::offset ? "offset" : "value";
 }
@@ -552,7 +554,8 @@ std::vector<std::string> key_paths(const std::vector<MissionKeyVariable>& vars) 
 
 bool has_mission_problem(const ConfigNode& root) { return root.has("mission"); }
 
-std::vector<double> key_values(const MissionProblem& problem, const std::vector<double>& values_si) {
+std::vector<double> key_values(const MissionProblem& problem,
+                               const std::vector<double>& values_si) {
   return mission_key_values(problem.keys, values_si);
 }
 
@@ -646,8 +649,9 @@ std::string optimised_mission_text(const MissionProblem& p, const std::vector<do
   for (std::size_t i = 0; i < p.keys.size(); ++i) {
     const MissionKeyVariable& v = p.keys[i];
     for (const DesignKey& k : v.keys) {
-      out << "  \"" << k.key << "\": " << quantity_text(key_value(v, k, values.at(i)), v.dim, k.unit)
-          << "   # " << p.nlp.variables[i].name << key_comment(v, k) << "\n";
+      const double value = key_value(v, k, values.at(i));
+      out << "  \"" << k.key << "\": " << quantity_text(value, v.dim, k.unit) << "   # "
+          << p.nlp.variables[i].name << key_comment(v, k) << "\n";
     }
   }
   return out.str();

@@ -27,7 +27,7 @@ namespace simspace::io {
 
 /// One mission key driven by a design variable.
 struct DesignKey {
-  std::string key;           ///< key path in the mission, e.g. "phases[1].guidance.pitch_kick.angle"
+  std::string key;           ///< key path in the mission, e.g. "vehicle.items[0].mass"
   double coefficient = 1.0;  ///< plain number: the key moves by coefficient x the design value
   double base_si = 0.0;      ///< the mission's value of the key [SI] (used by KeyMode::offset)
   SourceLocation where;      ///< the key's entry in the problem file
@@ -48,7 +48,7 @@ enum class KeyMode {
 /// key with coefficient 1, `keys:` a list of them.
 struct MissionKeyVariable {
   std::vector<DesignKey> keys;    ///< at least one, each key at most once in a problem
-  KeyMode mode = KeyMode::value;
+  KeyMode mode = KeyMode::value;  ///< how the variable's value becomes the keys'
   Dimension dim;                  ///< of the variable and of every key (mission values, bounds)
 };
 
@@ -81,7 +81,8 @@ std::shared_ptr<MissionProblem> load_mission_problem(const ConfigNode& root,
 
 /// The values of the mission keys for the design values `values_si` (SI), key by key in the
 /// order of `problem.keys` and their `keys`: what the parameter handles are given.
-std::vector<double> key_values(const MissionProblem& problem, const std::vector<double>& values_si);
+std::vector<double> key_values(const MissionProblem& problem,
+                               const std::vector<double>& values_si);
 
 /// The mission with `values_si` written into the design keys, built (as `simspace run`
 /// would build it from that tree).

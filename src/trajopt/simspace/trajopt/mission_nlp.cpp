@@ -440,6 +440,53 @@ nlp::NlpResult run_solver(const nlp::NlpProblem& nlp, const VecX& x0,
                                         "': expected multipliers or nlopt:<ALGORITHM>");
 }
 
+/// The evaluation of one scaled x, offering it to the best point (see solve_mission_nlp).
+using PointAt = std::function<const Point&(const VecX&)>;
+
+/// Eq. 57 on the scaled decision vector, every function reading `point`.
+nlp::NlpProblem scaled_problem(const MissionNlp& problem, const Evaluator& ev,
+                               const PointAt& point) {
+  nlp::NlpProblem nlp;
+  nlp.n = static_cast<int>(problem.variables.size());
+  std::vector<double> lower;
+  std::vector<double> upper;
+  for (const DesignVariable& v : problem.variables) {
+    lower.push_back(v.lower);
+    upper.push_back(v.upper);
+  }
+  nlp.lower = ev.to_scaled(lower);
+  nlp.upper = ev.to_scaled(upper);
+  nlp.objective = [point](const VecX& x) { return point(x).objective_scaled; };
+  if (ev.equalities() > 0) {
+    nlp.equalities = [point](const VecX& x) { return point(x).h; };
+  }
+  if (ev.inequalities() > 0) {
+    nlp.inequalities = [point](const VecX& x) { return point(x).g; };
+  }
+  return nlp;
+}
+
+/// The result's point, run, convergence and message from the best point flown and the
+/// solver's own result (r.nlp).
+void set_outcome(MissionNlpResult& r, const BestPoint& best, int simulations) {
+  const Point& chosen = best.point();
+  r.values_si = chosen.eval.values_si;
+  r.best = chosen.eval;
+  r.run = chosen.run;
+  r.simulations = simulations;
+  const bool within = chosen.eval.max_violation <= 1.0;
+  r.converged = r.nlp.converged && within;
+  r.message = r.nlp.message;
+  if (best.x() != r.nlp.x) {
+    r.message += fmt::format("; returned run {}, the best point flown, not the solver's last point",
+                             chosen.eval.simulation);
+  }
+  if (!within) {
+    r.message += fmt::format("; constraints NOT met: largest violation {:.3g} x its tolerance",
+                             chosen.eval.max_violation);
+  }
+}
+
 }  // namespace
 
 MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOptions& options,
@@ -460,26 +507,7 @@ MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOp
     return p;
   };
 
-  nlp::NlpProblem nlp;
-  nlp.n = static_cast<int>(problem.variables.size());
-  std::vector<double> initial;
-  std::vector<double> lower;
-  std::vector<double> upper;
-  for (const DesignVariable& v : problem.variables) {
-    initial.push_back(v.initial);
-    lower.push_back(v.lower);
-    upper.push_back(v.upper);
-  }
-  nlp.lower = ev.to_scaled(lower);
-  nlp.upper = ev.to_scaled(upper);
-  nlp.objective = [&](const VecX& x) { return point(x).objective_scaled; };
-  if (ev.equalities() > 0) {
-    nlp.equalities = [&](const VecX& x) { return point(x).h; };
-  }
-  if (ev.inequalities() > 0) {
-    nlp.inequalities = [&](const VecX& x) { return point(x).g; };
-  }
-
+  const nlp::NlpProblem nlp = scaled_problem(problem, ev, point);
   MissionNlpResult r;
   const auto record = [&](int iteration, const VecX& x, const nlp::OuterIterate* outer) {
     MissionIterate it;
@@ -496,6 +524,8 @@ MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOp
       progress(r.iterations.back());
     }
   };
+  std::vector<double> initial;
+  for (const DesignVariable& v : problem.variables) initial.push_back(v.initial);
   const VecX x0 = ev.to_scaled(initial);
   record(0, x0, nullptr);
   try {
@@ -505,22 +535,7 @@ MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOp
                              static_cast<int>(r.iterations.size()) - 1);
   }
 
-  const Point& chosen = best.point();
-  r.values_si = chosen.eval.values_si;
-  r.best = chosen.eval;
-  r.run = chosen.run;
-  r.simulations = ev.simulations();
-  const bool within = chosen.eval.max_violation <= 1.0;
-  r.converged = r.nlp.converged && within;
-  r.message = r.nlp.message;
-  if (best.x() != r.nlp.x) {
-    r.message += fmt::format("; returned run {}, the best point flown, not the solver's last point",
-                             chosen.eval.simulation);
-  }
-  if (!within) {
-    r.message += fmt::format("; constraints NOT met: largest violation {:.3g} x its tolerance",
-                             chosen.eval.max_violation);
-  }
+  set_outcome(r, best, ev.simulations());
   r.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
