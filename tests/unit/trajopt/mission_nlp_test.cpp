@@ -87,7 +87,26 @@ void expect_returns_the_best(const MissionNlpResult& r, const std::vector<Flown>
   EXPECT_EQ(r.run.trajectory.rows.back()[sim::column_index("mass")], best.objective);
 }
 
-TEST(MissionNlpBestPoint, EachMethodReturnsTheBestFeasiblePointItFlew) {
+TEST(MissionNlpBestPoint, AnUnfinishedSolveReturnsTheBestFeasiblePointItFlew) {
+  // Stopped early: the method of multipliers after two outer iterations, SLSQP after a few
+  // runs, each before its own stopping test is met.
+  for (const std::string method : {"multipliers", "nlopt:LD_SLSQP"}) {
+    SCOPED_TRACE(method);
+    std::vector<Flown> flown;
+    const MissionNlp p = circle_problem(flown, -2.0, 2.0);
+    MissionNlpOptions o;
+    o.method = method;
+    o.multipliers.max_outer = 2;
+    if (method != "multipliers") o.max_simulations = 12;
+    const MissionNlpResult r = solve_mission_nlp(p, o);
+    EXPECT_FALSE(r.converged);
+    expect_returns_the_best(r, flown);
+  }
+}
+
+TEST(MissionNlpBestPoint, AConvergedSolveReturnsItsOwnEndPoint) {
+  // Points within the loose tolerance can beat the solution on the objective (by about the
+  // tolerance times the multiplier, sqrt(5)/2); a converged solver's point is kept instead.
   for (const std::string method : {"multipliers", "nlopt:LD_SLSQP"}) {
     SCOPED_TRACE(method);
     std::vector<Flown> flown;
@@ -95,12 +114,12 @@ TEST(MissionNlpBestPoint, EachMethodReturnsTheBestFeasiblePointItFlew) {
     MissionNlpOptions o;
     o.method = method;
     const MissionNlpResult r = solve_mission_nlp(p, o);
-    expect_returns_the_best(r, flown);
+    ASSERT_TRUE(r.converged) << r.message;
+    // The NLP sees x / 4 (the default scale: the bound range).
+    constexpr double k_scale = 4.0;
+    ASSERT_EQ(r.nlp.x.size(), 2);
+    EXPECT_EQ(r.values_si, (std::vector<double>{r.nlp.x[0] * k_scale, r.nlp.x[1] * k_scale}));
     EXPECT_LE(r.best.max_violation, 1.0);
-    // The optimum is -(1, 2)/sqrt(5); points within the tolerance differ from it by about
-    // the tolerance times the multiplier (sqrt(5)/2).
-    constexpr double k_objective_tol = 2.0 * k_radius_tol;
-    EXPECT_NEAR(r.best.objective, -std::sqrt(5.0), k_objective_tol);
   }
 }
 

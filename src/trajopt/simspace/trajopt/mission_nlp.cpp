@@ -222,10 +222,11 @@ class Evaluator {
   int simulations_ = 0;
 };
 
-/// The best point flown so far (what the solve returns, whichever point its solver ends at:
-/// SLSQP ends at its last trial point, which can be less feasible than the iterate before):
-/// among the points within every constraint tolerance (max_violation <= 1), the best objective;
-/// while none is, the smallest max_violation. Ties keep the earlier point.
+/// The best point flown so far (what a solve that did not converge returns, whatever point
+/// its solver stopped at: SLSQP stops at its last trial point, which can be less feasible
+/// than the iterate before): among the points within every constraint tolerance
+/// (max_violation <= 1), the best objective; while none is, the smallest max_violation. Ties
+/// keep the earlier point.
 class BestPoint {
  public:
   explicit BestPoint(bool maximise) : maximise_(maximise) {}
@@ -239,7 +240,6 @@ class BestPoint {
       have_ = true;
     }
   }
-  bool empty() const { return !have_; }
   const VecX& x() const { return x_; }
   const Point& point() const { return point_; }
 
@@ -466,24 +466,27 @@ nlp::NlpProblem scaled_problem(const MissionNlp& problem, const Evaluator& ev,
   return nlp;
 }
 
-/// The result's point, run, convergence and message from the best point flown and the
-/// solver's own result (r.nlp).
-void set_outcome(MissionNlpResult& r, const BestPoint& best, int simulations) {
-  const Point& chosen = best.point();
+/// The result's point, run, convergence and message. `end` is the evaluation at the
+/// solver's end point when the solver converged (null otherwise): it is returned when it lies
+/// within every tolerance, else the best point flown.
+void set_outcome(MissionNlpResult& r, const Point* end, const BestPoint& best, int simulations) {
+  const bool solved = end != nullptr && end->eval.max_violation <= 1.0;
+  const Point& chosen = solved ? *end : best.point();
   r.values_si = chosen.eval.values_si;
   r.best = chosen.eval;
   r.run = chosen.run;
   r.simulations = simulations;
-  const bool within = chosen.eval.max_violation <= 1.0;
-  r.converged = r.nlp.converged && within;
+  r.converged = solved;
   r.message = r.nlp.message;
-  if (best.x() != r.nlp.x) {
+  if (!solved && best.x() != r.nlp.x) {
     r.message += fmt::format("; returned run {}, the best point flown, not the solver's last point",
                              chosen.eval.simulation);
   }
-  if (!within) {
+  if (chosen.eval.max_violation > 1.0) {
     r.message += fmt::format("; constraints NOT met: largest violation {:.3g} x its tolerance",
                              chosen.eval.max_violation);
+  } else if (end != nullptr && !solved) {
+    r.message += "; the solver's end point misses the tolerances";
   }
 }
 
@@ -535,7 +538,17 @@ MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOp
                              static_cast<int>(r.iterations.size()) - 1);
   }
 
-  set_outcome(r, best, ev.simulations());
+  // The solver's end point, when it converged (evaluated already: a cache hit, unless the
+  // budget would be exceeded by flying it again).
+  const Point* end = nullptr;
+  if (r.nlp.converged) {
+    try {
+      end = &point(r.nlp.x);
+    } catch (const RunBudgetExhausted&) {
+      end = nullptr;  // the best point flown stands in
+    }
+  }
+  set_outcome(r, end, best, ev.simulations());
   r.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

@@ -143,12 +143,12 @@ struct MissionIterate {
   std::string inner_message;      ///< why the inner minimisation stopped
 };
 
-/// The outcome. values_si, best and run are those of the best point flown (see
+/// The outcome. values_si, best and run are those of the point returned (see
 /// solve_mission_nlp), which need not be the point the solver stopped at (nlp.x).
 struct MissionNlpResult {
   bool converged = false;
   std::string message;
-  std::vector<double> values_si;          ///< design values of the best point flown
+  std::vector<double> values_si;          ///< design values of the point returned
   MissionEvaluation best;                 ///< evaluation at values_si
   sim::RunResult run;                     ///< the run at values_si
   nlp::NlpResult nlp;                     ///< the scaled NLP's result (its end point, multipliers)
@@ -190,11 +190,12 @@ using MissionProgress = std::function<void(const MissionIterate&)>;
 /// stops when every |violation| <= its tolerance and the multipliers settle. Runs are cached
 /// per decision vector, so objective and constraints at one x cost one simulation.
 ///
-/// Returns the best point flown, whatever point the solver ends at: among all runs of the
+/// Returns the solver's end point when the solver converged there within every constraint
+/// tolerance (`converged` true). Otherwise (its own test not met, the run budget spent, or its
+/// end point outside the tolerances) it returns the best point flown: among all runs of the
 /// solve (iterates, line-search trials, difference points) within every constraint tolerance
 /// (max_violation <= 1), the one with the best objective; when no run is, the one with the
-/// smallest max_violation. `converged` needs the solver's own test and that point within the
-/// tolerances; the message says when the point is not the solver's last one.
+/// smallest max_violation; the message then names its run.
 MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOptions& options,
                                    const MissionProgress& progress = {});
 
