@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -70,26 +71,35 @@ double written_objective(const MissionProblem& p, double value) {
   return o.design_variable >= 0 ? value : written(o.value.column, value);
 }
 
-/// The text of an SI value of dimension `dim` in a mission file: angles in degrees.
+/// The text of an SI value of dimension `dim` in a mission file when no unit was written for
+/// it: angles in degrees, other quantities in SI. Full precision ({} is the shortest decimal
+/// that reads back as the same double).
 std::string quantity_text(double value_si, const Dimension& dim) {
   if (dim == Dim::angle) {
-    return fmt::format("{:.12g} deg", value_si / k_deg);
+    return fmt::format("{} deg", value_si / k_deg);
   }
   if (dim == Dim::dimensionless) {
-    return fmt::format("{:.15g}", value_si);
+    return fmt::format("{}", value_si);
   }
   if (dim == Dim::frequency) {
-    return fmt::format("{:.15g} Hz", value_si);
+    return fmt::format("{} Hz", value_si);
   }
   // The SI unit's spelling, if the unit grammar reads it back; else the plain SI number (which
   // mission files take as SI).
   const std::string unit = si_unit(dim);
   try {
     (void)parse_unit(unit);
-    return fmt::format("{:.15g} {}", value_si, unit);
+    return fmt::format("{} {}", value_si, unit);
   } catch (const InputError&) {
-    return fmt::format("{:.15g}", value_si);
+    return fmt::format("{}", value_si);
   }
+}
+
+/// The text of an SI value in `unit` (a unit expression the mission file used), at full
+/// precision; quantity_text(value, dim) when `unit` is "".
+std::string quantity_text(double value_si, const Dimension& dim, const std::string& unit) {
+  if (unit.empty()) return quantity_text(value_si, dim);
+  return fmt::format("{} {}", value_si / parse_unit(unit).factor_to_si, unit);
 }
 
 std::string unit_label(const Dimension& dim) {
@@ -107,61 +117,18 @@ double to_display(double value_si, const Dimension& dim) {
 struct LooseQuantity {
   double value_si = 0.0;
   std::optional<Dimension> dim;
+  std::string unit;  ///< the unit as written, "" for a plain number
 };
 
 LooseQuantity loose_quantity(const ConfigNode& node) {
   const Quantity q = parse_quantity(node.as_string(), node.where());
-  return LooseQuantity{q.value_si, q.has_unit ? std::optional<Dimension>(q.dim) : std::nullopt};
+  return LooseQuantity{q.value_si, q.has_unit ? std::optional<Dimension>(q.dim) : std::nullopt,
+                       unit_text(node.as_string(), node.where())};
 }
 
-/// Reads one design variable; `tree` is the mission tree (the key's current value is the
-/// default initial value).
-std::pair<trajopt::DesignVariable, MissionKeyVariable> read_variable(const ConfigNode& node,
-                                                                 ConfigNode& tree) {
-  trajopt::DesignVariable v;
-  MissionKeyVariable k;
-  v.name = node.at("name", "the variable's name").as_string();
-  k.key = node.at("key", "a key path of the mission, e.g. vehicle.payload.mass").as_string();
-  std::optional<Dimension> dim;
-  const auto agree = [&](const LooseQuantity& q, const ConfigNode& where) {
-    if (!q.dim) return;
-    if (dim && !(*dim == *q.dim)) {
-      throw InputError(where.where(), "expected " + describe(*dim) + " like the mission's key " +
-                                          k.key + ", got " + describe(*q.dim));
-    }
-    dim = q.dim;
-  };
-  ConfigNode& target = node_at_path(tree, k.key, node.at("key").where());
-  std::optional<double> mission_value;
-  if (target.is_scalar()) {
-    const LooseQuantity q = loose_quantity(target);
-    agree(q, target);
-    mission_value = q.value_si;
-  } else if (!target.is_null()) {
-    throw InputError(node.at("key").where(),
-                     "the mission's value at " + k.key + " is not a single number");
-  }
-  const auto read = [&](std::string_view key, std::optional<double> fallback) -> double {
-    const ConfigNode* n = node.find(key);
-    if (n == nullptr) {
-      if (!fallback) {
-        throw InputError(SourceLocation{node.where().file, node.where().line,
-                                        node.where().key + "." + std::string(key)},
-                         "missing key '" + std::string(key) + "'" +
-                             (key == "initial" ? " (the mission has no value at " + k.key + ")"
-                                               : std::string()));
-      }
-      return *fallback;
-    }
-    const LooseQuantity q = loose_quantity(*n);
-    agree(q, *n);
-    return q.value_si;
-  };
-  v.initial = read("initial", mission_value);
-  v.lower = read("lower", -k_inf);
-  v.upper = read("upper", k_inf);
-  v.scale = read("scale", 0.0);
-  k.dim = dim.value_or(Dim::dimensionless);
+/// The bounds, initial value and scale of a design variable read by read_variable are
+/// consistent (InputError at the variable otherwise).
+void check_bounds(const ConfigNode& node, const trajopt::DesignVariable& v) {
   if (!(v.lower <= v.upper)) {
     throw InputError(node.at("upper").where(), "upper bound below the lower bound");
   }
@@ -172,6 +139,172 @@ std::pair<trajopt::DesignVariable, MissionKeyVariable> read_variable(const Confi
   if (node.find("scale") != nullptr && !(v.scale > 0.0)) {
     throw InputError(node.at("scale").where(), "expected a scale > 0");
   }
+}
+
+/// The dimension that a design variable's keys and quantities share, fixed by the first of
+/// them written with a unit and checked against each one after.
+class SharedDimension {
+ public:
+  /// Adopts the dimension of `q` (from `source`, e.g. "the mission's key k"), or throws
+  /// InputError at `where` when it differs from the one adopted before.
+  void agree(const LooseQuantity& q, const SourceLocation& where, const std::string& source) {
+    if (!q.dim) return;
+    if (dim_ && !(*dim_ == *q.dim)) {
+      throw InputError(where, "expected " + describe(*dim_) + " like " + source_ + ", got " +
+                                  describe(*q.dim));
+    }
+    if (!dim_) source_ = source;
+    dim_ = q.dim;
+  }
+  Dimension value() const { return dim_.value_or(Dim::dimensionless); }
+
+ private:
+  std::optional<Dimension> dim_;
+  std::string source_;
+};
+
+/// The location of the key `key` below `node` (present or not), for errors about it.
+SourceLocation location_of(const ConfigNode& node, std::string_view key) {
+  return SourceLocation{node.where().file, node.where().line,
+                        node.where().key + "." + std::string(key)};
+}
+
+/// One entry of `keys:`: a key path, or {key: path, coefficient: c}.
+DesignKey read_key_entry(const ConfigNode& entry) {
+  DesignKey k;
+  k.where = entry.where();
+  if (entry.is_scalar()) {
+    k.key = entry.as_string();
+    return k;
+  }
+  if (!entry.is_map()) {
+    fail_at(entry, "expected a mission key path or {key: path, coefficient: number}");
+  }
+  k.key = entry.at("key", "a key path of the mission").as_string();
+  k.coefficient = entry.get_or("coefficient", 1.0);
+  if (!(k.coefficient != 0.0)) {
+    fail_at(entry.at("coefficient"), "expected a coefficient other than 0");
+  }
+  return k;
+}
+
+/// The keys of a design variable: `key: path` or `keys: [entry, ...]` (read_key_entry).
+std::vector<DesignKey> read_keys(const ConfigNode& node) {
+  const ConfigNode* one = node.find("key");
+  const ConfigNode* many = node.find("keys");
+  if (one != nullptr && many != nullptr) {
+    fail_at(*many, "expected key: (one mission key) or keys: (a list of them), not both");
+  }
+  if (one != nullptr) {
+    DesignKey k;
+    k.key = one->as_string();
+    k.where = one->where();
+    return {k};
+  }
+  if (many == nullptr) {
+    throw InputError(location_of(node, "key"),
+                     "missing key 'key' (a key path of the mission, e.g. vehicle.payload.mass; "
+                     "or keys: a list of them)");
+  }
+  std::vector<DesignKey> keys;
+  for (const ConfigNode& entry : many->items()) keys.push_back(read_key_entry(entry));
+  if (keys.empty()) fail_at(*many, "expected at least one mission key");
+  return keys;
+}
+
+/// Throws InputError at the key's entry when it names an element of a list written as
+/// `{values: [...], unit: u}`: its numbers are in u, and a key is written in SI.
+void reject_common_unit_list(ConfigNode& tree, const DesignKey& k) {
+  const std::size_t at = k.key.rfind(".values[");
+  if (at == std::string::npos || k.key.back() != ']') return;
+  const ConfigNode& list = node_at_path(tree, k.key.substr(0, at), k.where);
+  if (list.is_map() && list.has("unit")) {
+    throw InputError(k.where, "the key " + k.key + " is a number of a list with one unit for all; "
+                              "write that list with a unit on each entry, e.g. [90 deg, 80 deg]");
+  }
+}
+
+/// The mission's value at a design key (nullopt when the mission has none there).
+std::optional<LooseQuantity> mission_value(ConfigNode& tree, const DesignKey& k) {
+  reject_common_unit_list(tree, k);
+  ConfigNode& target = node_at_path(tree, k.key, k.where);
+  if (target.is_scalar()) return loose_quantity(target);
+  if (!target.is_null()) {
+    throw InputError(k.where, "the mission's value at " + k.key + " is not a single number");
+  }
+  return std::nullopt;
+}
+
+/// Resolves the keys of `k` in the mission: their common dimension (into `dim`), the base
+/// values of an offset, and the initial value the mission gives the variable (nullopt when
+/// it gives none: a key without a value, or values that differ; `why` says which).
+std::optional<double> read_key_values(MissionKeyVariable& k, ConfigNode& tree,
+                                      SharedDimension& dim, std::string& why) {
+  std::optional<double> initial;
+  bool agree = true;
+  for (DesignKey& key : k.keys) {
+    const std::optional<LooseQuantity> q = mission_value(tree, key);
+    if (q) dim.agree(*q, key.where, "the mission's key " + key.key);
+    if (q) key.unit = q->unit;
+    if (k.mode == KeyMode::offset) {
+      if (!q) throw InputError(key.where, "an offset needs the mission's value at " + key.key);
+      key.base_si = q->value_si;
+      continue;
+    }
+    if (!q) {
+      why = " (the mission has no value at " + key.key + ")";
+      agree = false;
+      continue;
+    }
+    const double value = q->value_si / key.coefficient;
+    if (initial && *initial != value) {
+      why = " (the mission's values of the keys differ, e.g. at " + key.key + ")";
+      agree = false;
+    }
+    if (!initial) initial = value;
+  }
+  if (k.mode == KeyMode::offset) return 0.0;  // the mission as written
+  return agree ? initial : std::nullopt;
+}
+
+/// Reads one design variable; `tree` is the mission tree (the keys' current values give the
+/// default initial value).
+std::pair<trajopt::DesignVariable, MissionKeyVariable> read_variable(const ConfigNode& node,
+                                                                 ConfigNode& tree) {
+  trajopt::DesignVariable v;
+  MissionKeyVariable k;
+  v.name = node.at("name", "the variable's name").as_string();
+  k.keys = read_keys(node);
+  if (const ConfigNode* mode = node.find("mode")) {
+    k.mode = mode->as_one_of({"value", "offset"}) == "offset" ? KeyMode::offset : KeyMode::value;
+  }
+  SharedDimension dim;
+  std::string why;
+  const std::optional<double> mission_initial = read_key_values(k, tree, dim, why);
+  std::string problem_unit;  // the first unit of initial, lower, upper
+  const auto read = [&](std::string_view key, std::optional<double> fallback) -> double {
+    const ConfigNode* n = node.find(key);
+    if (n == nullptr) {
+      if (!fallback) {
+        throw InputError(location_of(node, key), "missing key '" + std::string(key) + "'" +
+                                                     (key == "initial" ? why : std::string()));
+      }
+      return *fallback;
+    }
+    const LooseQuantity q = loose_quantity(*n);
+    dim.agree(q, n->where(), "the variable's keys");
+    if (problem_unit.empty() && key != "scale") problem_unit = q.unit;
+    return q.value_si;
+  };
+  v.initial = read("initial", mission_initial);
+  v.lower = read("lower", -k_inf);
+  v.upper = read("upper", k_inf);
+  v.scale = read("scale", 0.0);
+  k.dim = dim.value();
+  for (DesignKey& key : k.keys) {
+    if (key.unit.empty()) key.unit = problem_unit;
+  }
+  check_bounds(node, v);
   return {v, k};
 }
 
@@ -377,17 +510,94 @@ void read_solver(const ConfigNode* node, trajopt::MissionNlpOptions& o) {
   }
 }
 
+/// What a line of the optimised mission adds to the variable's name: nothing for a plain
+/// key, else how the key follows the variable.
+std::string key_comment(const MissionKeyVariable& v, const DesignKey& k) {
+  if (v.mode == KeyMode::value && k.coefficient == 1.0) return "";
+  return fmt::format(" ({}{:.17g} x {})", v.mode == KeyMode::offset ? "mission's value + " : "",
+                     k.coefficient, "the variable");
+}
+
+/// The keys of a variable in summary.json: `key` for one key set to the value, else `keys`
+/// (each with its coefficient) and `mode`.
+void add_keys(nlohmann::json& var, const MissionKeyVariable& v) {
+  if (v.keys.size() == 1 && v.mode == KeyMode::value && v.keys.front().coefficient == 1.0) {
+    var["key"] = v.keys.front().key;
+    return;
+  }
+  nlohmann::json keys = nlohmann::json::array();
+  for (const DesignKey& k : v.keys) {
+    keys.push_back({{"key", k.key}, {"coefficient", k.coefficient}});
+  }
+  var["keys"] = keys;
+  var["mode"] = v.mode == KeyMode::offset ? "offset" : "value";
+}
+
+/// The value of mission key `k` of variable `v` for the design value `d` [SI].
+double key_value(const MissionKeyVariable& v, const DesignKey& k, double d) {
+  return (v.mode == KeyMode::offset ? k.base_si : 0.0) + k.coefficient * d;
+}
+
+/// The values of every design key for the design values `values_si`, in the order of
+/// key_paths.
+std::vector<double> mission_key_values(const std::vector<MissionKeyVariable>& vars,
+                                       const std::vector<double>& values_si) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < vars.size(); ++i) {
+    for (const DesignKey& k : vars[i].keys) out.push_back(key_value(vars[i], k, values_si.at(i)));
+  }
+  return out;
+}
+
+/// Every design key, variable by variable. Throws InputError at the second entry of a key
+/// that two entries drive (the last would win silently).
+std::vector<std::string> key_paths(const std::vector<MissionKeyVariable>& vars) {
+  std::vector<std::string> keys;
+  for (const MissionKeyVariable& v : vars) {
+    for (const DesignKey& k : v.keys) {
+      if (std::find(keys.begin(), keys.end(), k.key) != keys.end()) {
+        throw InputError(k.where, "the mission key " + k.key + " is driven twice");
+      }
+      keys.push_back(k.key);
+    }
+  }
+  return keys;
+}
+
+/// The first phase each design variable changes (trajopt::MissionNlp::first_phase): the
+/// earliest phase of its keys, -1 when one of them changes the whole mission.
+std::vector<int> first_phases(const MissionProblem& p) {
+  std::vector<int> out;
+  std::size_t key = 0;
+  for (const MissionKeyVariable& v : p.keys) {
+    long first = std::numeric_limits<long>::max();
+    for (std::size_t k = 0; k < v.keys.size(); ++k, ++key) {
+      const long phase = p.parameters->phase_of(key);
+      first = phase < 0 || first < 0 ? -1 : std::min(first, phase);
+    }
+    out.push_back(static_cast<int>(first));
+  }
+  return out;
+}
+
 }  // namespace
 
 bool has_mission_problem(const ConfigNode& root) { return root.has("mission"); }
 
+std::vector<double> key_values(const MissionProblem& problem,
+                               const std::vector<double>& values_si) {
+  return mission_key_values(problem.keys, values_si);
+}
+
 std::shared_ptr<sim::MissionConfig> build_with_values(const MissionProblem& problem,
                                                       const std::vector<double>& values_si) {
   ConfigNode tree = problem.mission_tree;
-  for (std::size_t i = 0; i < problem.keys.size(); ++i) {
-    const SourceLocation where{problem.problem_file.string(), 0, problem.keys[i].key};
-    ConfigNode& node = node_at_path(tree, problem.keys[i].key, where);
-    node.merge(ConfigNode::make_scalar(fmt::format("{:.17g}", values_si.at(i)), where));
+  const std::vector<std::string> keys = key_paths(problem.keys);
+  const std::vector<double> values = key_values(problem, values_si);
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const SourceLocation where{problem.problem_file.string(), 0, keys[i]};
+    ConfigNode& node = node_at_path(tree, keys[i], where);
+    node.merge(ConfigNode::make_scalar(fmt::format("{:.17g}", values[i]), where));
   }
   return build_mission(tree, problem.shared.get());
 }
@@ -431,13 +641,12 @@ std::shared_ptr<MissionProblem> load_mission_problem(const ConfigNode& root,
   // The design keys as handles on the mission; the phases of the mission, for `at:` and
   // `phases:`, from its build with the initial values (which also checks that every design key
   // is one the mission reads, and leaves the first evaluation nothing to build).
-  std::vector<std::string> keys;
-  for (const MissionKeyVariable& k : p->keys) keys.push_back(k.key);
-  p->parameters = std::make_shared<MissionParameters>(p->mission_tree, std::move(keys),
+  p->parameters = std::make_shared<MissionParameters>(p->mission_tree, key_paths(p->keys),
                                                       problem_file.string(), p->shared);
   std::vector<double> initial;
   for (const trajopt::DesignVariable& v : p->nlp.variables) initial.push_back(v.initial);
-  const std::shared_ptr<const sim::MissionConfig> mission = p->parameters->apply(initial);
+  const std::shared_ptr<const sim::MissionConfig> mission =
+      p->parameters->apply(key_values(*p, initial));
   std::set<std::string> phases;
   for (const auto& phase : mission->phases) phases.insert(phase.name);
 
@@ -456,33 +665,32 @@ std::shared_ptr<MissionProblem> load_mission_problem(const ConfigNode& root,
     run_options.grid_columns->push_back(sim::column_index(c.column));
   }
   MissionParameters* parameters = p->parameters.get();
-  p->nlp.simulate = [parameters, run_options](const std::vector<double>& values) {
-    const sim::FlightModel model(parameters->apply(values));
+  const std::vector<MissionKeyVariable> vars_keys = p->keys;
+  p->nlp.simulate = [parameters, run_options, vars_keys](const std::vector<double>& values) {
+    const sim::FlightModel model(parameters->apply(mission_key_values(vars_keys, values)));
     return sim::run_mission(model, run_options);
   };
-  p->nlp.resume = [parameters, run_options](const std::vector<double>& values,
-                                            const sim::RunResult& base, std::size_t phase) {
-    const sim::FlightModel model(parameters->apply(values));
+  p->nlp.resume = [parameters, run_options, vars_keys](const std::vector<double>& values,
+                                                       const sim::RunResult& base,
+                                                       std::size_t phase) {
+    const sim::FlightModel model(parameters->apply(mission_key_values(vars_keys, values)));
     return sim::resume_mission(model, base, phase, run_options);
   };
-  for (std::size_t i = 0; i < p->keys.size(); ++i) {
-    p->nlp.first_phase.push_back(static_cast<int>(p->parameters->phase_of(i)));
-  }
+  p->nlp.first_phase = first_phases(*p);
   // Another thread's simulation: its own handles on its own copy of the tree, sharing only
   // the read-only models (the US76 grid is built once, under call_once).
   p->nlp.make_simulation = [p = p.get(), run_options]() -> trajopt::MissionRuns {
-    std::vector<std::string> own_keys;
-    for (const MissionKeyVariable& k : p->keys) own_keys.push_back(k.key);
-    auto own = std::make_shared<MissionParameters>(p->mission_tree, std::move(own_keys),
+    auto own = std::make_shared<MissionParameters>(p->mission_tree, key_paths(p->keys),
                                                    p->problem_file.string(), p->shared);
+    const std::vector<MissionKeyVariable> keys = p->keys;
     trajopt::MissionRuns runs;
-    runs.simulate = [own, run_options](const std::vector<double>& values) {
-      const sim::FlightModel model(own->apply(values));
+    runs.simulate = [own, run_options, keys](const std::vector<double>& values) {
+      const sim::FlightModel model(own->apply(mission_key_values(keys, values)));
       return sim::run_mission(model, run_options);
     };
-    runs.resume = [own, run_options](const std::vector<double>& values,
-                                     const sim::RunResult& base, std::size_t phase) {
-      const sim::FlightModel model(own->apply(values));
+    runs.resume = [own, run_options, keys](const std::vector<double>& values,
+                                           const sim::RunResult& base, std::size_t phase) {
+      const sim::FlightModel model(own->apply(mission_key_values(keys, values)));
       return sim::resume_mission(model, base, phase, run_options);
     };
     return runs;
@@ -502,8 +710,12 @@ std::string optimised_mission_text(const MissionProblem& p, const std::vector<do
   out << "include: [\"" << fs::relative(mission, here).generic_string() << "\"]\n";
   out << "set:\n";
   for (std::size_t i = 0; i < p.keys.size(); ++i) {
-    out << "  \"" << p.keys[i].key << "\": " << quantity_text(values.at(i), p.keys[i].dim)
-        << "   # " << p.nlp.variables[i].name << "\n";
+    const MissionKeyVariable& v = p.keys[i];
+    for (const DesignKey& k : v.keys) {
+      const double value = key_value(v, k, values.at(i));
+      out << "  \"" << k.key << "\": " << quantity_text(value, v.dim, k.unit) << "   # "
+          << p.nlp.variables[i].name << key_comment(v, k) << "\n";
+    }
   }
   return out.str();
 }
@@ -568,7 +780,7 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
   }
   // The optimiser's runs keep whole rows only at events; the optimum is flown once more for
   // the written trajectory and summary.
-  const sim::FlightModel optimum_model(p.parameters->apply(r.values_si));
+  const sim::FlightModel optimum_model(p.parameters->apply(key_values(p, r.values_si)));
   const sim::RunResult optimum_run = sim::run_mission(optimum_model);
   {
     std::ofstream out(dir / "trajectory.csv");
@@ -592,14 +804,15 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
   for (std::size_t i = 0; i < p.keys.size(); ++i) {
     const trajopt::DesignVariable& v = p.nlp.variables[i];
     const Dimension& d = p.keys[i].dim;
-    vars.push_back({{"name", v.name},
-                    {"key", p.keys[i].key},
-                    {"unit", unit_label(d)},
+    nlohmann::json var = {{"name", v.name},
+                          {"unit", unit_label(d)},
                     {"initial", to_display(v.initial, d)},
                     {"optimum", to_display(r.values_si[i], d)},
                     {"lower", to_display(v.lower, d)},
-                    {"upper", to_display(v.upper, d)},
-                    {"difference_step", to_display(r.difference_steps_si.at(i), d)}});
+                          {"upper", to_display(v.upper, d)},
+                          {"difference_step", to_display(r.difference_steps_si.at(i), d)}};
+    add_keys(var, p.keys[i]);
+    vars.push_back(var);
   }
   j["design_variables"] = vars;
   j["step_study_runs"] = r.step_study_simulations;

@@ -3,13 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <functional>
 #include <limits>
-#include <atomic>
-#include <exception>
 #include <list>
+#include <memory>
 #include <optional>
 #include <set>
 #include <span>
@@ -112,6 +113,10 @@ struct Point {
   sim::RunResult run;
 };
 
+/// Thrown by the evaluator of a solve whose run budget is spent. Not a std::exception, so
+/// that no solver mistakes it for a failure of its own; solve_mission_nlp catches it.
+struct RunBudgetExhausted {};
+
 /// Evaluates the problem, with a cache of the most recent points so that I(x), h(x) and g(x)
 /// at the same x cost one run, also when a solver asks for the objective's gradient and then
 /// for the constraints' Jacobians at the same difference points (NLopt does). The points of
@@ -120,8 +125,10 @@ struct Point {
 /// the run numbering do not depend on the thread count.
 class Evaluator {
  public:
-  Evaluator(const MissionNlp& problem, int threads, bool resume = false)
+  Evaluator(const MissionNlp& problem, int threads, bool resume = false,
+            int max_runs = std::numeric_limits<int>::max())
       : problem_(problem),
+        max_runs_(max_runs),
         capacity_(2 * problem.variables.size() + 3),
         own_{problem.simulate, problem.resume},
         resume_(resume && problem.resume && problem.first_phase.size() == problem.variables.size()) {
@@ -165,6 +172,7 @@ class Evaluator {
         return cache_.front().second;
       }
     }
+    if (simulations_ >= max_runs_) throw RunBudgetExhausted{};
     insert(x, compute(own_, to_si(x)));
     return cache_.front().second;
   }
@@ -178,6 +186,9 @@ class Evaluator {
                                                   [&](const VecX* t) { return *t == x; });
       if (!known && todo.size() < capacity_) todo.push_back(&x);
     }
+    // No more than the budget allows: the solver's own call past it stops the solve.
+    const auto left = static_cast<std::size_t>(std::max(0, max_runs_ - simulations_));
+    if (todo.size() > left) todo.resize(left);
     if (threads_ < 2 || todo.size() < 2) return;  // the calls themselves will fly them
     std::vector<std::optional<Point>> done(todo.size());
     std::vector<std::exception_ptr> failed(todo.size());
@@ -302,6 +313,7 @@ class Evaluator {
   }
 
   const MissionNlp& problem_;
+  int max_runs_;
   std::vector<double> scale_;
   std::vector<std::size_t> equal_;
   std::vector<std::size_t> unequal_;
@@ -313,6 +325,42 @@ class Evaluator {
   std::vector<MissionRuns> extra_;  ///< the simulations of threads 1, 2, ...
   bool resume_ = false;
   mutable std::atomic<int> resumed_{0};  ///< runs flown from a checkpoint (compute is const)
+};
+
+/// The best point flown so far (what a solve that did not converge returns, whatever point
+/// its solver stopped at: SLSQP stops at its last trial point, which can be less feasible
+/// than the iterate before): among the points within every constraint tolerance
+/// (max_violation <= 1), the best objective; while none is, the smallest max_violation. Ties
+/// keep the earlier point.
+class BestPoint {
+ public:
+  explicit BestPoint(bool maximise) : maximise_(maximise) {}
+
+  /// Considers the point `p` at scaled x (a point already offered costs one comparison).
+  void offer(const VecX& x, const Point& p) {
+    if (have_ && p.eval.simulation == point_.eval.simulation) return;
+    if (!have_ || better(p.eval, point_.eval)) {
+      x_ = x;
+      point_ = p;
+      have_ = true;
+    }
+  }
+  const VecX& x() const { return x_; }
+  const Point& point() const { return point_; }
+
+ private:
+  bool better(const MissionEvaluation& a, const MissionEvaluation& b) const {
+    const bool a_within = a.max_violation <= 1.0;
+    const bool b_within = b.max_violation <= 1.0;
+    if (a_within != b_within) return a_within;
+    if (!a_within) return a.max_violation < b.max_violation;
+    return maximise_ ? a.objective > b.objective : a.objective < b.objective;
+  }
+
+  bool maximise_;
+  bool have_ = false;
+  VecX x_;
+  Point point_;
 };
 
 }  // namespace
@@ -417,9 +465,101 @@ MissionEvaluation evaluate_mission(const MissionNlp& problem,
 
 namespace {
 
+/// The NLP result of a solve stopped by its run budget, at the best point flown (scaled x).
+nlp::NlpResult budget_exhausted(const VecX& x, int max_runs, int outer_iterations) {
+  nlp::NlpResult r;
+  r.x = x;
+  r.outer = outer_iterations;
+  r.converged = false;
+  r.message = fmt::format(
+      "run budget exhausted: the {} runs of solver.max_runs were spent before convergence",
+      max_runs);
+  return r;
+}
+
+/// One violation tolerance for the scaled NLP: the tightest tolerance / scale (the solver's
+/// own default when there are no constraints).
+double violation_tolerance(const MissionNlp& problem, const MissionNlpOptions& options) {
+  double tol = std::numeric_limits<double>::infinity();
+  for (const TerminalConstraint& c : problem.terminal) {
+    tol = std::min(tol, c.tolerance / c.scale);
+  }
+  for (const PathConstraint& c : problem.path) {
+    tol = std::min(tol, c.tolerance / c.scale);
+  }
+  return std::isfinite(tol) ? tol : options.multipliers.violation_tol;
+}
+
+/// Records one iterate: its number, x (scaled) and the outer iteration's record (null for
+/// the start and for a direct NLopt method).
+using IterateRecorder = std::function<void(int, const VecX&, const nlp::OuterIterate*)>;
+
+/// Runs the method of `options` on the scaled NLP from x0, recording its iterates.
+nlp::NlpResult run_solver(const nlp::NlpProblem& nlp, const VecX& x0,
+                          const MissionNlpOptions& options, double violation_tol,
+                          const IterateRecorder& record) {
+  if (options.method == "multipliers") {
+    nlp::MultiplierOptions mo = options.multipliers;
+    mo.violation_tol = violation_tol;
+    int outer = 0;
+    mo.on_outer = [&](const nlp::OuterIterate& o, const VecX& x) { record(++outer, x, &o); };
+    nlp::UnconstrainedOptions io = options.inner;
+    io.max_evaluations = std::min(io.max_evaluations, options.max_simulations);
+    const std::unique_ptr<nlp::UnconstrainedMinimiser> inner =
+        nlp::make_minimiser(options.minimiser, io, "solver.minimiser");
+    return nlp::solve_method_of_multipliers(nlp, x0, *inner, mo);
+  }
+  if (options.method.rfind("nlopt:", 0) == 0) {
+    // One history row per gradient evaluation (SLSQP: per major iterate).
+    int iteration = 0;
+    VecX last = x0;
+    const std::function<void(const VecX&)> on_gradient = [&](const VecX& x) {
+      if (x != last) {
+        record(++iteration, x, nullptr);
+        last = x;
+      }
+    };
+    nlp::NlpResult result = nlp::solve_with_nlopt(
+        nlp, x0, options.method.substr(6), options.inner.x_tol, violation_tol,
+        options.max_simulations, options.inner.differences, on_gradient);
+    if (result.x != last) {
+      record(++iteration, result.x, nullptr);
+    }
+    return result;
+  }
+  throw InputError("solver.method", "unknown method '" + options.method +
+                                        "': expected multipliers or nlopt:<ALGORITHM>");
+}
+
+/// The evaluation of one scaled x, offering it to the best point (see solve_mission_nlp).
+using PointAt = std::function<const Point&(const VecX&)>;
+
+/// Eq. 57 on the scaled decision vector, every function reading `point`.
+nlp::NlpProblem scaled_problem(const MissionNlp& problem, const Evaluator& ev,
+                               const PointAt& point) {
+  nlp::NlpProblem nlp;
+  nlp.n = static_cast<int>(problem.variables.size());
+  std::vector<double> lower;
+  std::vector<double> upper;
+  for (const DesignVariable& v : problem.variables) {
+    lower.push_back(v.lower);
+    upper.push_back(v.upper);
+  }
+  nlp.lower = ev.to_scaled(lower);
+  nlp.upper = ev.to_scaled(upper);
+  nlp.objective = [point](const VecX& x) { return point(x).objective_scaled; };
+  if (ev.equalities() > 0) {
+    nlp.equalities = [point](const VecX& x) { return point(x).h; };
+  }
+  if (ev.inequalities() > 0) {
+    nlp.inequalities = [point](const VecX& x) { return point(x).g; };
+  }
+  return nlp;
+}
+
 /// F = (I, h, g) scaled, the functions the solvers difference, stacked.
-VecX stacked_values(Evaluator& ev, const VecX& x) {
-  const Point& p = ev.at(x);
+VecX stacked_values(const PointAt& point, const VecX& x) {
+  const Point& p = point(x);
   VecX f(1 + p.h.size() + p.g.size());
   f << p.objective_scaled, p.h, p.g;
   return f;
@@ -427,7 +567,8 @@ VecX stacked_values(Evaluator& ev, const VecX& x) {
 
 /// The difference scheme of the solve: the options' one, whose points fly together (on
 /// threads), with each variable's step from a step study at x0 when asked for.
-nlp::DifferenceScheme plan_differences(Evaluator& ev, const nlp::NlpProblem& nlp, const VecX& x0,
+nlp::DifferenceScheme plan_differences(Evaluator& ev, const PointAt& point,
+                                       const nlp::NlpProblem& nlp, const VecX& x0,
                                        const MissionNlpOptions& options, MissionNlpResult& r) {
   nlp::DifferenceScheme scheme = options.inner.differences;
   scheme.prefetch = [&ev](std::span<const VecX> points) { ev.prefetch(points); };
@@ -436,7 +577,8 @@ nlp::DifferenceScheme plan_differences(Evaluator& ev, const nlp::NlpProblem& nlp
     so.prefetch = scheme.prefetch;
     const int before = ev.simulations();
     const nlp::StepStudyResult study = nlp::study_difference_steps(
-        [&ev](const VecX& x) { return stacked_values(ev, x); }, x0, stacked_values(ev, x0),
+        [&point](const VecX& x) { return stacked_values(point, x); }, x0,
+        stacked_values(point, x0),
         nlp::lower_bounds(nlp), nlp::upper_bounds(nlp), so);
     r.step_study_simulations = ev.simulations() - before;
     scheme.steps = study.steps;
@@ -454,48 +596,50 @@ nlp::DifferenceScheme plan_differences(Evaluator& ev, const nlp::NlpProblem& nlp
   return scheme;
 }
 
+/// The result's point, run, convergence and message. `end` is the evaluation at the
+/// solver's end point when the solver converged (null otherwise): it is returned when it lies
+/// within every tolerance, else the best point flown.
+void set_outcome(MissionNlpResult& r, const Point* end, const BestPoint& best, int simulations) {
+  const bool solved = end != nullptr && end->eval.max_violation <= 1.0;
+  const Point& chosen = solved ? *end : best.point();
+  r.values_si = chosen.eval.values_si;
+  r.best = chosen.eval;
+  r.run = chosen.run;
+  r.simulations = simulations;
+  r.converged = solved;
+  r.message = r.nlp.message;
+  if (!solved && best.x() != r.nlp.x) {
+    r.message += fmt::format("; returned run {}, the best point flown, not the solver's last point",
+                             chosen.eval.simulation);
+  }
+  if (chosen.eval.max_violation > 1.0) {
+    r.message += fmt::format("; constraints NOT met: largest violation {:.3g} x its tolerance",
+                             chosen.eval.max_violation);
+  } else if (end != nullptr && !solved) {
+    r.message += "; the solver's end point misses the tolerances";
+  }
+}
+
 }  // namespace
 
 MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOptions& options,
                                    const MissionProgress& progress) {
   validate(problem);
+  if (options.max_simulations < 1) {
+    throw InputError("solver.max_runs", "expected a run budget >= 1");
+  }
   const auto t0 = std::chrono::steady_clock::now();
-  Evaluator ev(problem, options.threads, options.resume_runs);
+  Evaluator ev(problem, options.threads, options.resume_runs, options.max_simulations);
+  BestPoint best(problem.objective.maximise);
+  // Every evaluation the solvers ask for passes here, so that each point flown is offered.
+  const auto point = [&](const VecX& x) -> const Point& {
+    const Point& p = ev.at(x);
+    best.offer(x, p);
+    return p;
+  };
 
-  nlp::NlpProblem nlp;
-  nlp.n = static_cast<int>(problem.variables.size());
-  std::vector<double> initial;
-  std::vector<double> lower;
-  std::vector<double> upper;
-  for (const DesignVariable& v : problem.variables) {
-    initial.push_back(v.initial);
-    lower.push_back(v.lower);
-    upper.push_back(v.upper);
-  }
-  nlp.lower = ev.to_scaled(lower);
-  nlp.upper = ev.to_scaled(upper);
-  nlp.objective = [&](const VecX& x) { return ev.at(x).objective_scaled; };
-  if (ev.equalities() > 0) {
-    nlp.equalities = [&](const VecX& x) { return ev.at(x).h; };
-  }
-  if (ev.inequalities() > 0) {
-    nlp.inequalities = [&](const VecX& x) { return ev.at(x).g; };
-  }
-
-  // One violation tolerance for the scaled NLP: the tightest tolerance / scale.
-  double violation_tol = std::numeric_limits<double>::infinity();
-  for (const TerminalConstraint& c : problem.terminal) {
-    violation_tol = std::min(violation_tol, c.tolerance / c.scale);
-  }
-  for (const PathConstraint& c : problem.path) {
-    violation_tol = std::min(violation_tol, c.tolerance / c.scale);
-  }
-  if (!std::isfinite(violation_tol)) {
-    violation_tol = options.multipliers.violation_tol;
-  }
-
+  const nlp::NlpProblem nlp = scaled_problem(problem, ev, point);
   MissionNlpResult r;
-  const VecX x0 = ev.to_scaled(initial);
   const auto record = [&](int iteration, const VecX& x, const nlp::OuterIterate* outer) {
     MissionIterate it;
     it.iteration = iteration;
@@ -504,61 +648,38 @@ MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOp
       it.inner_message = outer->inner_message;
     }
     // The iterate's evaluation; re-running at a point already cached costs nothing.
-    it.point = ev.at(x).eval;
+    it.point = point(x).eval;
     it.simulations = ev.simulations();
     r.iterations.push_back(it);
     if (progress) {
       progress(r.iterations.back());
     }
   };
+  std::vector<double> initial;
+  for (const DesignVariable& v : problem.variables) initial.push_back(v.initial);
+  const VecX x0 = ev.to_scaled(initial);
   record(0, x0, nullptr);
-  nlp::UnconstrainedOptions inner_options = options.inner;
-  inner_options.differences = plan_differences(ev, nlp, x0, options, r);
+  try {
+    MissionNlpOptions planned = options;
+    planned.inner.differences = plan_differences(ev, point, nlp, x0, options, r);
+    r.nlp = run_solver(nlp, x0, planned, violation_tolerance(problem, options), record);
+  } catch (const RunBudgetExhausted&) {
+    r.nlp = budget_exhausted(best.x(), options.max_simulations,
+                             static_cast<int>(r.iterations.size()) - 1);
+  }
 
-  if (options.method == "multipliers") {
-    nlp::MultiplierOptions mo = options.multipliers;
-    mo.violation_tol = violation_tol;
-    int outer = 0;
-    mo.on_outer = [&](const nlp::OuterIterate& o, const VecX& x) { record(++outer, x, &o); };
-    nlp::UnconstrainedOptions io = inner_options;
-    io.max_evaluations = std::min(io.max_evaluations, options.max_simulations);
-    const std::unique_ptr<nlp::UnconstrainedMinimiser> inner =
-        nlp::make_minimiser(options.minimiser, io, "solver.minimiser");
-    r.nlp = nlp::solve_method_of_multipliers(nlp, x0, *inner, mo);
-  } else if (options.method.rfind("nlopt:", 0) == 0) {
-    // One history row per gradient evaluation (SLSQP: per major iterate).
-    int iteration = 0;
-    VecX last = x0;
-    const std::function<void(const VecX&)> on_gradient = [&](const VecX& x) {
-      if (x != last) {
-        record(++iteration, x, nullptr);
-        last = x;
-      }
-    };
-    r.nlp = nlp::solve_with_nlopt(nlp, x0, options.method.substr(6), options.inner.x_tol,
-                             violation_tol, options.max_simulations, inner_options.differences,
-                             on_gradient);
-    if (r.nlp.x != last) {
-      record(++iteration, r.nlp.x, nullptr);
+  // The solver's end point, when it converged (evaluated already: a cache hit, unless the
+  // budget would be exceeded by flying it again).
+  const Point* end = nullptr;
+  if (r.nlp.converged) {
+    try {
+      end = &point(r.nlp.x);
+    } catch (const RunBudgetExhausted&) {
+      end = nullptr;  // the best point flown stands in
     }
-  } else {
-    throw InputError("solver.method", "unknown method '" + options.method +
-                                          "': expected multipliers or nlopt:<ALGORITHM>");
   }
-
-  const Point& best = ev.at(r.nlp.x);
-  r.values_si = best.eval.values_si;
-  r.best = best.eval;
-  r.run = best.run;
-  r.simulations = ev.simulations();
+  set_outcome(r, end, best, ev.simulations());
   r.resumed_simulations = ev.resumed();
-  const bool within = best.eval.max_violation <= 1.0;
-  r.converged = r.nlp.converged && within;
-  r.message = r.nlp.message;
-  if (!within) {
-    r.message += fmt::format("; constraints NOT met: largest violation {:.3g} x its tolerance",
-                             best.eval.max_violation);
-  }
   r.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

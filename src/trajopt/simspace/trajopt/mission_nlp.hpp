@@ -140,7 +140,11 @@ struct MissionNlpOptions {
   std::string minimiser = "bfgs";  ///< inner minimiser (make_minimiser names)
   nlp::MultiplierOptions multipliers;   ///< outer loop; violation_tol is set from the tolerances
   nlp::UnconstrainedOptions inner;      ///< inner minimiser stopping tests
-  int max_simulations = 20000;     ///< budget of runs (NLopt: maxeval)
+  /// Budget of runs of the whole solve, >= 1: every outer iteration and inner minimisation,
+  /// difference points included. When it is spent the solve stops, not converged, at the
+  /// best point flown. (The inner minimisations of the method of multipliers also stop at
+  /// inner.max_evaluations each.)
+  int max_simulations = 20000;
   /// Threads that fly the runs of one gradient (or step study) together, when the problem
   /// can make simulations (MissionNlp::make_simulation): 0 one per hardware thread, 1 none.
   /// The result does not depend on it.
@@ -172,14 +176,15 @@ struct MissionIterate {
   std::string inner_message;      ///< why the inner minimisation stopped
 };
 
-/// The outcome.
+/// The outcome. values_si, best and run are those of the point returned (see
+/// solve_mission_nlp), which need not be the point the solver stopped at (nlp.x).
 struct MissionNlpResult {
   bool converged = false;
   std::string message;
-  std::vector<double> values_si;          ///< optimal design values
+  std::vector<double> values_si;          ///< design values of the point returned
   MissionEvaluation best;                 ///< evaluation at values_si
   sim::RunResult run;                     ///< the run at values_si
-  nlp::NlpResult nlp;                          ///< the scaled NLP's result (multipliers etc.)
+  nlp::NlpResult nlp;                     ///< the scaled NLP's result (its end point, multipliers)
   std::vector<MissionIterate> iterations; ///< one per outer iteration
   int simulations = 0;                    ///< runs used
   int resumed_simulations = 0;            ///< of which flown on from a cached run's checkpoint
@@ -222,6 +227,13 @@ using MissionProgress = std::function<void(const MissionIterate&)>;
 /// objective +-value / scale, and each constraint (value - target) / scale; the outer loop
 /// stops when every |violation| <= its tolerance and the multipliers settle. Runs are cached
 /// per decision vector, so objective and constraints at one x cost one simulation.
+///
+/// Returns the solver's end point when the solver converged there within every constraint
+/// tolerance (`converged` true). Otherwise (its own test not met, the run budget spent, or its
+/// end point outside the tolerances) it returns the best point flown: among all runs of the
+/// solve (iterates, line-search trials, difference points) within every constraint tolerance
+/// (max_violation <= 1), the one with the best objective; when no run is, the one with the
+/// smallest max_violation; the message then names its run.
 MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOptions& options,
                                    const MissionProgress& progress = {});
 
