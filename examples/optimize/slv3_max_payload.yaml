@@ -47,8 +47,8 @@ constraints:
   - {name: eccentricity, variable: orbit_e, at: end, max: 3e-4, tolerance: 1e-5, scale: 1e-3}
   - {name: max_q, variable: qbar, max: 100 kPa, tolerance: 0.2 kPa, scale: 10 kPa}
 
-# NLopt's SLSQP: 34.18 kg in 391 runs (~1 s). `method: multipliers` (eq. 60 with the BFGS
-# inner minimiser) reaches the same optimum, 34.177 kg, in 5,159 runs and 20 outer iterations
+# NLopt's SLSQP: 34.18 kg in 423 runs. `method: multipliers` (eq. 60 with the BFGS
+# inner minimiser) reaches the same optimum, 34.190 kg, in 4,178 runs and 15 outer iterations
 # (tests/validation/optimize_test.cpp runs both).
 solver:
   method: "nlopt:LD_SLSQP"
