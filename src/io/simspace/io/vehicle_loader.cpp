@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "simspace/core/constants.hpp"
+#include "simspace/io/dave_ml_vehicle.hpp"
 #include "simspace/io/loader_support.hpp"
 #include "simspace/io/table_loader.hpp"
 
@@ -49,8 +50,17 @@ vehicle::SolidMotorConfig read_solid(const ConfigNode& m, std::string name,
 vehicle::LiquidMotorConfig read_liquid(const ConfigNode& m, std::string name) {
   vehicle::LiquidMotorConfig c;
   c.name = name;
-  c.vacuum_thrust_N = read_non_negative(m, "vacuum_thrust", Dim::force, false);
-  c.vacuum_isp_s = read_non_negative(m, "vacuum_isp", Dim::time, false);
+  c.isp_gravity_m_s2 =
+      read_non_negative_or(m, "isp_gravity", Dim::acceleration, constants::k_g0_m_s2, false);
+  if (const ConfigNode* dml = m.find("dave_ml")) {
+    if (m.has("vacuum_thrust") || m.has("vacuum_isp")) {
+      fail_at(*dml, "give either dave_ml or vacuum_thrust and vacuum_isp, not both");
+    }
+    read_dave_ml_thrust(*dml, c);
+  } else {
+    c.vacuum_thrust_N = read_non_negative(m, "vacuum_thrust", Dim::force, false);
+    c.vacuum_isp_s = read_non_negative(m, "vacuum_isp", Dim::time, false);
+  }
   if (m.has("sea_level_thrust")) {
     c.sea_level_thrust_N = read_non_negative(m, "sea_level_thrust", Dim::force, false);
   }
@@ -68,8 +78,6 @@ vehicle::LiquidMotorConfig read_liquid(const ConfigNode& m, std::string name) {
   c.tank = m.get_or("tank", "");
   std::tie(c.misalignment_xi_rad, c.misalignment_eta_rad) = read_misalignment(m);
   c.thrust_point_body_m = read_vec3_or_zero(m, "thrust_point", k_xyz, Dim::length);
-  c.isp_gravity_m_s2 =
-      read_non_negative_or(m, "isp_gravity", Dim::acceleration, constants::k_g0_m_s2, false);
   return c;
 }
 
@@ -115,15 +123,28 @@ vehicle::StageMassTable read_mass_table(const ConfigNode& node, const std::strin
                                  table(5), table(6), table(7), table(8)};
 }
 
-vehicle::StageConfig read_stage(const ConfigNode& s) {
+/// A stage; `upper_full` are the full mass properties of the stages listed after it (which a
+/// DAVE-ML stack model includes).
+vehicle::StageConfig read_stage(const ConfigNode& s,
+                                std::span<const vehicle::MassProperties> upper_full) {
   vehicle::StageConfig stage;
   stage.name = s.at("name", "the stage name").as_string();
-  stage.dry = read_mass_properties(s.at("dry", "the dry mass properties {mass, cg, inertia}"));
-  if (const ConfigNode* p = s.find("propellant")) {
-    stage.propellant = read_mass_properties(*p);
-  }
-  if (const ConfigNode* table = s.find("mass_table")) {
-    stage.mass_table = read_mass_table(*table, stage.name);
+  if (const ConfigNode* dml = s.find("dave_ml")) {
+    for (const char* key : {"dry", "propellant", "mass_table"}) {
+      if (s.has(key)) {
+        fail_at(s.at(key), "a stage whose mass properties come from dave_ml has no " +
+                               std::string(key) + " key");
+      }
+    }
+    read_dave_ml_mass(*dml, upper_full, stage);
+  } else {
+    stage.dry = read_mass_properties(s.at("dry", "the dry mass properties {mass, cg, inertia}"));
+    if (const ConfigNode* p = s.find("propellant")) {
+      stage.propellant = read_mass_properties(*p);
+    }
+    if (const ConfigNode* table = s.find("mass_table")) {
+      stage.mass_table = read_mass_table(*table, stage.name);
+    }
   }
   const ConfigNode* motors = s.find("motors");
   if (motors == nullptr) {
@@ -163,6 +184,9 @@ vehicle::Coefficient coefficient(const ConfigNode& a, std::string_view key, cons
 }
 
 std::shared_ptr<const vehicle::AeroModel> read_aero(const ConfigNode& a) {
+  if (a.has("dave_ml")) {
+    return read_dave_ml_aero(a);
+  }
   const std::string name = a.at("name", "the model name").as_string();
   const std::string type = a.one_of("type", {"body_axis", "rocket"});
   const auto c = [&](std::string_view key, const Dimension& dim = Dim::dimensionless) {
@@ -253,9 +277,13 @@ VehicleModels read_vehicle(const ConfigNode& node) {
   if (!stages.is_sequence() || stages.size() == 0) {
     fail_at(stages, "expected a list of at least one stage");
   }
-  for (const ConfigNode& s : stages.items()) {
-    config.stages.push_back(read_stage(s));
+  // Upper stages first: a DAVE-ML stack model of a lower stage removes them.
+  std::vector<vehicle::MassProperties> upper_full;
+  for (auto s = stages.items().rbegin(); s != stages.items().rend(); ++s) {
+    config.stages.push_back(read_stage(*s, upper_full));
+    upper_full.push_back(full_stage(config.stages.back()));
   }
+  std::reverse(config.stages.begin(), config.stages.end());
   if (const ConfigNode* items = node.find("items")) {
     for (const ConfigNode& i : items->items()) {
       vehicle::ItemConfig item;

@@ -94,28 +94,35 @@ BodyAxisAero::BodyAxisAero(BodyAxisAeroConfig config)
 
 AeroOutput BodyAxisAero::do_evaluate(const AeroInput& in) const {
   const BodyAxisAeroConfig& c = config_;
-  const double qs_N = in.qbar_pa * c.reference_area_m2;
-  const double ca = std::cos(in.alpha_rad);
-  const double sa = std::sin(in.alpha_rad);
-  const double cb = std::cos(in.beta_rad);
-  const double sb = std::sin(in.beta_rad);
-  const double cd = c.drag(in);
-  const double cl = c.lift(in);
-
-  AeroOutput out;
-  out.force_body_N =
-      qs_N * Vec3(-cd * ca * cb + cl * sa, -cd * sb + c.side_force(in), -cd * sa * cb - cl * ca);
-
   const Vec3& w = in.omega_rel_body_rad_s;
   const double p_hat = w.x() * c.span_m / (2.0 * in.airspeed_m_s);
   const double q_hat = w.y() * c.chord_m / (2.0 * in.airspeed_m_s);
   const double r_hat = w.z() * c.span_m / (2.0 * in.airspeed_m_s);
-  const Vec3 moment_ref_Nm =
-      qs_N * Vec3(c.span_m * (c.roll(in) + c.clp(in) * p_hat + c.clr(in) * r_hat),
-                  c.chord_m * (c.pitch(in) + c.cmq(in) * q_hat),
-                  c.span_m * (c.yaw(in) + c.cnp(in) * p_hat + c.cnr(in) * r_hat));
+  const BodyAxisCoefficients k{
+      .lift = c.lift(in),
+      .drag = c.drag(in),
+      .side_force = c.side_force(in),
+      .roll = c.roll(in) + c.clp(in) * p_hat + c.clr(in) * r_hat,
+      .pitch = c.pitch(in) + c.cmq(in) * q_hat,
+      .yaw = c.yaw(in) + c.cnp(in) * p_hat + c.cnr(in) * r_hat,
+  };
+  return body_axis_output(
+      k, BodyAxisGeometry{c.reference_area_m2, c.span_m, c.chord_m, c.moment_reference_body_m}, in);
+}
+
+AeroOutput body_axis_output(const BodyAxisCoefficients& k, const BodyAxisGeometry& g,
+                            const AeroInput& in) {
+  const double qs_N = in.qbar_pa * g.reference_area_m2;
+  const double ca = std::cos(in.alpha_rad);
+  const double sa = std::sin(in.alpha_rad);
+  const double cb = std::cos(in.beta_rad);
+  const double sb = std::sin(in.beta_rad);
+  AeroOutput out;
+  out.force_body_N = qs_N * Vec3(-k.drag * ca * cb + k.lift * sa, -k.drag * sb + k.side_force,
+                                 -k.drag * sa * cb - k.lift * ca);
+  const Vec3 moment_ref_Nm = qs_N * Vec3(g.span_m * k.roll, g.chord_m * k.pitch, g.span_m * k.yaw);
   out.moment_cg_body_Nm =
-      moment_ref_Nm + (c.moment_reference_body_m - in.cg_body_m).cross(out.force_body_N);
+      moment_ref_Nm + (g.moment_reference_body_m - in.cg_body_m).cross(out.force_body_N);
   return out;
 }
 

@@ -112,6 +112,31 @@ struct BodyAxisAeroConfig {
   Coefficient cnr;         ///< dC_n / d(r b / 2V) [1/rad]
 };
 
+/// Total body/wind-axis coefficients at one flight condition, rate terms included (the
+/// DAVE-ML convention of BodyAxisAeroConfig).
+struct BodyAxisCoefficients {
+  double lift = 0.0;        ///< C_L [-]
+  double drag = 0.0;        ///< C_D [-]
+  double side_force = 0.0;  ///< C_Y [-]
+  double roll = 0.0;        ///< C_l' [-], normalised by qSb
+  double pitch = 0.0;       ///< C_m' [-], normalised by qSc
+  double yaw = 0.0;         ///< C_n' [-], normalised by qSb
+};
+
+/// Reference geometry of a body/wind-axis model.
+struct BodyAxisGeometry {
+  double reference_area_m2 = 0.0;               ///< S [m^2]
+  double span_m = 0.0;                          ///< b [m]
+  double chord_m = 0.0;                         ///< c [m]
+  Vec3 moment_reference_body_m = Vec3::Zero();  ///< moment reference point, body axes [m]
+};
+
+/// The force and the moment about the cg of total body/wind-axis coefficients (the formulas of
+/// BodyAxisAero below, after its rate terms are added); shared by every model of that
+/// convention.
+AeroOutput body_axis_output(const BodyAxisCoefficients& k, const BodyAxisGeometry& g,
+                            const AeroInput& input);
+
 /// Body/wind-axis aerodynamics. Force in body axes from the wind-axis drag and lift and the
 /// body side force: F = qS (-C_D cos a cos b + C_L sin a, -C_D sin b + C_Y,
 /// -C_D sin a cos b - C_L cos a) with a = alpha, b = beta (the drag along -V, the lift along
