@@ -184,6 +184,10 @@ Expression read_piecewise(const Source& src, const pugi::xml_node& node, const s
 Expression read_apply(const Source& src, const pugi::xml_node& node, const std::string& key) {
   const std::vector<pugi::xml_node> kids = element_children(node);
   if (kids.empty()) src.fail(node, key, "an apply without an operator");
+  // DAVE-ML files wrap a piecewise in an apply.
+  if (kids.size() == 1 && local_name(kids[0]) == "piecewise") {
+    return read_piecewise(src, kids[0], child_key(key, "piecewise"));
+  }
   const std::string op(local_name(kids[0]));
   const std::string op_key = child_key(key, op);
   if (std::find(k_operators.begin(), k_operators.end(), op) == k_operators.end()) {
