@@ -119,14 +119,22 @@ Output read_output(const daveml::Model& model, const ConfigNode& outputs, std::s
 
 // ---- Aerodynamics ---------------------------------------------------------------------------
 
+/// S, b or c: a quantity beside the outputs, or a model variable that must not depend on the
+/// flight (the same at two different flight conditions).
 double reference_value(const daveml::Model& model, const ConfigNode& d, std::string_view key,
-                       const Dimension& dim, std::string_view si, const Constants& constants) {
+                       const Dimension& dim, std::string_view si,
+                       const vehicle::DaveMlAeroConfig& cfg) {
   if (d.has(key)) return read_non_negative(d, key, dim, false);
   const ConfigNode& outputs = d.at("outputs", "the outputs map");
   const ConfigNode& node = outputs.at(key, "a varID of the model or a quantity beside outputs");
   const Output out = read_output(model, outputs, key, si, true);
-  const double value = out.value(model.evaluate(constants));
-  if (!(std::isfinite(value) && value > 0.0)) {
+  const auto at = [&](double flight) {
+    Constants inputs = cfg.constants;
+    for (const vehicle::DaveMlAeroInput& i : cfg.inputs) inputs.emplace_back(i.slot, flight);
+    return out.value(model.evaluate(inputs));
+  };
+  const double value = at(0.0);
+  if (!(std::isfinite(value) && value > 0.0 && value == at(1.0))) {
     fail_at(node, fmt::format("{} is {}: it must be > 0 and not depend on flight inputs", key,
                               value));
   }
@@ -159,9 +167,9 @@ std::shared_ptr<const vehicle::AeroModel> read_dave_ml_aero(const ConfigNode& en
     cfg.coefficient_slots[k] = out.slot ? *out.slot : program->add_slot(out.constant_si);
   }
   cfg.geometry.reference_area_m2 =
-      reference_value(model, d, "reference_area", Dim::area, "m^2", cfg.constants);
-  cfg.geometry.span_m = reference_value(model, d, "span", Dim::length, "m", cfg.constants);
-  cfg.geometry.chord_m = reference_value(model, d, "chord", Dim::length, "m", cfg.constants);
+      reference_value(model, d, "reference_area", Dim::area, "m^2", cfg);
+  cfg.geometry.span_m = reference_value(model, d, "span", Dim::length, "m", cfg);
+  cfg.geometry.chord_m = reference_value(model, d, "chord", Dim::length, "m", cfg);
   cfg.geometry.moment_reference_body_m =
       read_vec3_or_zero(d, "moment_reference", k_xyz, Dim::length);
   cfg.program = std::move(program);
@@ -246,6 +254,24 @@ std::vector<double> consumed_grid(double capacity_kg, double step_kg) {
   return grid;
 }
 
+/// The propellant consumed at which a stage model is sampled: `consumed: [...]` (from 0 to the
+/// capacity, increasing) or every `step` (default: the capacity).
+std::vector<double> sample_grid(const ConfigNode& node, double capacity_kg) {
+  if (const ConfigNode* list = node.find("consumed")) {
+    std::vector<double> grid = list->quantity_vector(Dim::mass);
+    bool increasing = grid.size() >= 2;
+    for (std::size_t k = 1; k < grid.size(); ++k) increasing = increasing && grid[k] > grid[k - 1];
+    if (!increasing || grid.front() != 0.0 ||
+        std::abs(grid.back() - capacity_kg) > k_mass_balance_rel * capacity_kg) {
+      fail_at(*list, "expected increasing masses from 0 to the propellant capacity");
+    }
+    grid.back() = capacity_kg;
+    return grid;
+  }
+  const double step_kg = read_non_negative_or(node, "step", Dim::mass, capacity_kg, false);
+  return consumed_grid(capacity_kg, step_kg);
+}
+
 vehicle::StageMassTable tabulate(const std::vector<double>& grid,
                                  const std::vector<vehicle::MassProperties>& samples,
                                  interp::Method method, const std::string& stage) {
@@ -288,8 +314,7 @@ void read_dave_ml_mass(const ConfigNode& node, std::span<const vehicle::MassProp
     stage.dry = valid(model.at(0.0));
     return;
   }
-  const double step_kg = read_non_negative_or(node, "step", Dim::mass, capacity_kg, false);
-  const std::vector<double> grid = consumed_grid(capacity_kg, step_kg);
+  const std::vector<double> grid = sample_grid(node, capacity_kg);
   std::vector<vehicle::MassProperties> samples;
   for (const double c : grid) samples.push_back(valid(model.at(c)));
   const double full_kg = samples.front().mass_kg;
@@ -304,6 +329,19 @@ void read_dave_ml_mass(const ConfigNode& node, std::span<const vehicle::MassProp
   stage.propellant = vehicle::MassProperties{capacity_kg};
   const interp::Method method = read_method(node, "method", interp::Method::linear);
   stage.mass_table = located(node, [&] { return tabulate(grid, samples, method, stage.name); });
+}
+
+vehicle::MassProperties read_dave_ml_part(const ConfigNode& node) {
+  const MassModel model(node, {});
+  if (model.has_consumed()) {
+    fail_at(node, "a rigid part's mass properties are constants: no input may be 'consumed'");
+  }
+  const vehicle::MassProperties p = model.at(0.0);
+  located(node, [&] {
+    vehicle::require_valid(p, node.where().key);
+    return 0;
+  });
+  return p;
 }
 
 vehicle::MassProperties full_stage(const vehicle::StageConfig& stage) {

@@ -26,13 +26,19 @@ std::shared_ptr<const vehicle::AeroModel> read_dave_ml_aero(const ConfigNode& en
 
 /// A stage's `dave_ml: {file, inputs: {varID: consumed | number}, outputs: {mass, cg_x, cg_y,
 /// cg_z, ixx, iyy, izz, ixy, ixz, iyz: varID | number}, reference_point: {x, y, z},
-/// propellant: mass, step: mass, method, stack: bool}`: the stage's dry mass, its propellant
-/// capacity and (with propellant) its mass table, sampled from the model every `step` of
-/// propellant consumed. With `stack: true` the model gives this stage together with the stages
+/// propellant: mass, step: mass | consumed: [masses], method, stack: bool}`: the stage's dry
+/// mass, its propellant capacity and (with propellant) its mass table, sampled from the model
+/// every `step` of propellant consumed or at the listed `consumed` masses (from 0 to the
+/// capacity). With `stack: true` the model gives this stage together with the stages
 /// listed after it (full), whose mass properties `upper_full` are removed. Sets stage.dry,
 /// stage.propellant and stage.mass_table.
 void read_dave_ml_mass(const ConfigNode& node, std::span<const vehicle::MassProperties> upper_full,
                        vehicle::StageConfig& stage);
+
+/// The mass properties of one rigid part (a stage's `dry` or `propellant`, an item) from a
+/// DAVE-ML model: `{dave_ml: {file, inputs: {varID: number}, outputs: {...}, reference_point}}`
+/// with the outputs of read_dave_ml_mass, evaluated once.
+vehicle::MassProperties read_dave_ml_part(const ConfigNode& node);
 
 /// A liquid engine's `dave_ml: {file, inputs: {varID: number}, outputs: {thrust, mass_flow:
 /// varID}}`: the vacuum thrust, and the vacuum Isp that gives the model's flow with

@@ -252,6 +252,9 @@ vehicle::MassProperties read_mass_properties(const ConfigNode& node) {
   if (!node.is_map()) {
     fail_at(node, "expected mass properties {mass, cg: {x, y, z}, inertia: {xx, yy, zz, ...}}");
   }
+  if (const ConfigNode* dml = node.find("dave_ml")) {
+    return read_dave_ml_part(*dml);
+  }
   vehicle::MassProperties props;
   props.mass_kg = read_non_negative(node, "mass", Dim::mass);
   props.cg_body_m = read_vec3_or_zero(node, "cg", k_xyz, Dim::length);
