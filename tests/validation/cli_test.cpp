@@ -100,6 +100,28 @@ TEST_F(CliTest, RunWritesCompleteOutputsWithUnits) {
   EXPECT_FALSE(fs::exists(dir_ / "out" / "trajectory.partial.csv"));
 }
 
+TEST_F(CliTest, ExportDmlWritesAVehicleThatFlies) {
+  const Outcome r = run_cli(
+      cat("export-dml ", q(examples_ / "vehicles" / "sphere.yaml"), " -o ", q(dir_ / "dml")));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "dml" / "sphere_dry.dml"));
+  EXPECT_TRUE(fs::exists(dir_ / "dml" / "sphere_aero.dml"));
+  const fs::path mission = dir_ / "mission.yaml";
+  std::ofstream(mission) << "name: exported\ninclude: ['" << (examples_ / "earth.yaml").string()
+                         << "', '" << (dir_ / "dml" / "vehicle.yaml").string() << "']\n"
+                         << k_valid_body;
+  const Outcome check = run_cli(cat("check ", q(mission)));
+  EXPECT_EQ(check.status, 0) << check.output;
+}
+
+TEST_F(CliTest, ExportDmlRefusesAModelItCannotWriteWithExit2) {
+  // A DAVE-ML model is exported by copying its file, not by export-dml.
+  const Outcome r = run_cli(cat("export-dml ", q(examples_ / "vehicles" / "brick_dml.yaml"),
+                                " -o ", q(dir_ / "dml")));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("already a DAVE-ML model"), std::string::npos) << r.output;
+}
+
 TEST_F(CliTest, UnknownKeyNamesFileLineAndKey) {
   const fs::path mission = write_mission(cat(k_valid_body, "    guidanse: none\n"));  // line 11
   const Outcome r = run_cli(cat("run ", q(mission), " -o ", q(dir_ / "out")));
