@@ -24,8 +24,9 @@ struct ExportOptions {
 void register_export_command(CLI::App& app) {
   auto opts = std::make_shared<ExportOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "export-dml", "Write a vehicle's aerodynamic models and mass properties as DAVE-ML files "
-                    "and a vehicle file that reads them (docs/dave-ml.md)");
+      "export-dml",
+      "Write a vehicle's aerodynamic models and mass properties as DAVE-ML files "
+      "and a vehicle file that reads them (docs/dave-ml.md)");
   cmd->add_option("vehicle", opts->file, "Vehicle or mission file with a vehicle: section")
       ->required();
   cmd->add_option("-o,--output", opts->dir, "Output folder")->required();

@@ -116,8 +116,8 @@ TEST_F(CliTest, ExportDmlWritesAVehicleThatFlies) {
 
 TEST_F(CliTest, ExportDmlRefusesAModelItCannotWriteWithExit2) {
   // A DAVE-ML model is exported by copying its file, not by export-dml.
-  const Outcome r = run_cli(cat("export-dml ", q(examples_ / "vehicles" / "brick_dml.yaml"),
-                                " -o ", q(dir_ / "dml")));
+  const Outcome r = run_cli(
+      cat("export-dml ", q(examples_ / "vehicles" / "brick_dml.yaml"), " -o ", q(dir_ / "dml")));
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("already a DAVE-ML model"), std::string::npos) << r.output;
 }

@@ -47,7 +47,8 @@ std::string read_text(const fs::path& file) {
 
 /// `--set` overrides pointing the vehicle's DAVE-ML files at the validation folder (the example
 /// files assume it beside the source tree; the build may name another).
-std::vector<std::string> model_overrides(const std::vector<std::pair<std::string, std::string>>& keys) {
+std::vector<std::string> model_overrides(
+    const std::vector<std::pair<std::string, std::string>>& keys) {
   std::vector<std::string> out;
   for (const auto& [key, file] : keys) {
     out.push_back(key + "=" + (testing::validation_dir() / "nesc/models" / file).string());
@@ -152,14 +153,13 @@ TEST(DaveMlNesc, Case02TumblingBrickFliesAsTheYamlVehicle) {
 
 TEST(DaveMlNesc, Case03DampedBrickFliesAsTheYamlVehicle) {
   SIMSPACE_REQUIRE_VALIDATION_FILE(testing::validation_dir() / "nesc/models/brick_aero.dml");
-  fly_both("atmos_03_tumbling_brick_damping.yaml", "vehicles/brick.yaml",
-           "vehicles/brick_dml.yaml", k_brick);
+  fly_both("atmos_03_tumbling_brick_damping.yaml", "vehicles/brick.yaml", "vehicles/brick_dml.yaml",
+           k_brick);
 }
 
 TEST(DaveMlNesc, Case09CannonballFliesAsTheYamlVehicle) {
   SIMSPACE_REQUIRE_VALIDATION_FILE(testing::validation_dir() / "nesc/models/cannonball_aero.dml");
-  fly_both("atmos_09_eastward_cannonball.yaml", "vehicles/sphere.yaml",
-           "vehicles/sphere_dml.yaml",
+  fly_both("atmos_09_eastward_cannonball.yaml", "vehicles/sphere.yaml", "vehicles/sphere_dml.yaml",
            {{"vehicle.stages[0].dave_ml.file", "cannonball_inertia.dml"},
             {"vehicle.aerodynamics[0].dave_ml.file", "cannonball_aero.dml"}});
 }
@@ -181,18 +181,21 @@ TEST(DaveMlNesc, Case17TwoStageRocketFliesAsTheYamlVehicle) {
 
 /// Exports examples/`vehicle` (mass properties and aerodynamics as DAVE-ML) and flies
 /// examples/`mission` with the exported vehicle in place of its include `include`.
-void round_trip(const std::string& mission, const std::string& include, const std::string& vehicle) {
+void round_trip(const std::string& mission, const std::string& include,
+                const std::string& vehicle) {
   const fs::path examples = testing::source_dir() / "examples";
   const io::VehicleModels models =
       io::read_vehicle(io::load_config(examples / vehicle).at("vehicle"));
-  const fs::path dir = fs::temp_directory_path() /
-                       ("simspace_export_dml_" + fs::path(vehicle).parent_path().filename().string() +
-                        "_" + fs::path(vehicle).stem().string());
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("simspace_export_dml_" + fs::path(vehicle).parent_path().filename().string() + "_" +
+       fs::path(vehicle).stem().string());
   fs::remove_all(dir);
   io::export_dave_ml(models, dir);
   const fs::path file = examples / mission;
   const sim::FlightModel original(io::load_mission(file));
-  const sim::FlightModel exported(load_dml_mission(file, include, (dir / "vehicle.yaml").string(), {}));
+  const sim::FlightModel exported(
+      load_dml_mission(file, include, (dir / "vehicle.yaml").string(), {}));
   expect_same_flight(sim::run_mission(original), sim::run_mission(exported));
 }
 

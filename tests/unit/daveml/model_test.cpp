@@ -40,7 +40,9 @@ std::string var(const std::string& id, const std::string& units, const std::stri
          "</variableDef>\n";
 }
 
-Model compile_text(const std::string& xml) { return Model::compile(parse_document(xml, "t.dml")); }
+Model compile_text(const std::string& xml) {
+  return Model::compile(parse_document(xml, "t.dml"));
+}
 
 /// The 1-based line of the first occurrence of `marker` in `text`.
 int line_of(const std::string& text, const std::string& marker) {
@@ -57,23 +59,26 @@ double value_of(const Model& m, const std::string& id,
 
 TEST(DaveMlModel, CalculationsFollowMathMl) {
   const std::string ci = "<ci>x</ci><ci>y</ci>";
-  const auto apply = [&](const std::string& op) { return "<apply><" + op + "/>" + ci + "</apply>"; };
-  const std::string xml = dave(
-      var("x", "nd") + var("y", "nd") +
-      var("sum", "nd", math("<apply><plus/><ci>x</ci><ci>y</ci><cn>1</cn></apply>")) +
-      var("neg", "nd", math("<apply><minus/><ci>x</ci></apply>")) +
-      var("diff", "nd", math(apply("minus"))) + var("prod", "nd", math(apply("times"))) +
-      var("quot", "nd", math(apply("divide"))) + var("pow", "nd", math(apply("power"))) +
-      var("root", "nd", math("<apply><sqrt/><apply><abs/><ci>neg</ci></apply></apply>")) +
-      var("trig", "nd",
-          math("<apply><plus/><apply><sin/><ci>x</ci></apply><apply><cos/><ci>x</ci></apply>"
-               "<apply><tan/><ci>y</ci></apply></apply>")) +
-      var("angle", "rad", math(apply("arctan"))) + var("lo", "nd", math(apply("min"))) +
-      var("hi", "nd", math(apply("max"))) +
-      var("pick", "nd",
-          math("<piecewise><piece><cn>10</cn><apply><and/>" + apply("lt") + apply("geq") +
-               "</apply></piece><piece><cn>20</cn><apply><or/>" + apply("gt") + apply("eq") +
-               "</apply></piece><otherwise><cn>30</cn></otherwise></piecewise>")));
+  const auto apply = [&](const std::string& op) {
+    return "<apply><" + op + "/>" + ci + "</apply>";
+  };
+  const std::string xml =
+      dave(var("x", "nd") + var("y", "nd") +
+           var("sum", "nd", math("<apply><plus/><ci>x</ci><ci>y</ci><cn>1</cn></apply>")) +
+           var("neg", "nd", math("<apply><minus/><ci>x</ci></apply>")) +
+           var("diff", "nd", math(apply("minus"))) + var("prod", "nd", math(apply("times"))) +
+           var("quot", "nd", math(apply("divide"))) + var("pow", "nd", math(apply("power"))) +
+           var("root", "nd", math("<apply><sqrt/><apply><abs/><ci>neg</ci></apply></apply>")) +
+           var("trig", "nd",
+               math("<apply><plus/><apply><sin/><ci>x</ci></apply><apply><cos/><ci>x</ci></apply>"
+                    "<apply><tan/><ci>y</ci></apply></apply>")) +
+           var("angle", "rad", math(apply("arctan"))) + var("lo", "nd", math(apply("min"))) +
+           var("hi", "nd", math(apply("max"))) + var("alias", "nd", math("<ci>hi</ci>")) +
+           var("seven", "nd", math("<cn>7</cn>")) +
+           var("pick", "nd",
+               math("<piecewise><piece><cn>10</cn><apply><and/>" + apply("lt") + apply("geq") +
+                    "</apply></piece><piece><cn>20</cn><apply><or/>" + apply("gt") + apply("eq") +
+                    "</apply></piece><otherwise><cn>30</cn></otherwise></piecewise>")));
   const Model m = compile_text(xml);
   const double x = 2.5, y = -0.75;
   const auto at = [&](const std::string& id, double xv, double yv) {
@@ -87,9 +92,12 @@ TEST(DaveMlModel, CalculationsFollowMathMl) {
   EXPECT_DOUBLE_EQ(at("pow", x, y), std::pow(x, y));
   EXPECT_DOUBLE_EQ(at("root", x, y), std::sqrt(x));
   EXPECT_NEAR(at("trig", x, y), std::sin(x) + std::cos(x) + std::tan(y), k_rounding);
-  EXPECT_DOUBLE_EQ(at("angle", x, y), std::atan2(x, y));  // arctan of two operands is atan2(first, second)
+  EXPECT_DOUBLE_EQ(at("angle", x, y),
+                   std::atan2(x, y));  // arctan of two operands is atan2(first, second)
   EXPECT_DOUBLE_EQ(at("lo", x, y), y);
   EXPECT_DOUBLE_EQ(at("hi", x, y), x);
+  EXPECT_DOUBLE_EQ(at("alias", x, y), x);  // a variable defined as another shares its value
+  EXPECT_EQ(at("seven", x, y), 7.0);
   // x < y && x >= y never holds; x > y -> 20; x == y -> 20; x < y -> 30.
   EXPECT_EQ(at("pick", 3.0, 1.0), 20.0);
   EXPECT_EQ(at("pick", 1.0, 1.0), 20.0);
@@ -104,7 +112,9 @@ std::string table_model(const std::string& cl_data, const std::string& checks) {
       "<breakpointDef bpID=\"A\" units=\"deg\"><bpVals>-10, 0, 10, 20</bpVals></breakpointDef>\n"
       "<breakpointDef bpID=\"M\" units=\"nd\"><bpVals>0.5 1.5</bpVals></breakpointDef>\n"
       "<griddedTableDef gtID=\"CL_t\"><breakpointRefs><bpRef bpID=\"A\"/></breakpointRefs>"
-      "<dataTable>" + cl_data + "</dataTable></griddedTableDef>\n"
+      "<dataTable>" +
+      cl_data +
+      "</dataTable></griddedTableDef>\n"
       "<function name=\"CL_fn\"><independentVarRef varID=\"alpha\" min=\"-5\" max=\"15\" "
       "extrapolate=\"neither\"/><dependentVarRef varID=\"CL\"/><functionDefn>"
       "<griddedTableRef gtID=\"CL_t\"/></functionDefn></function>\n"
@@ -112,7 +122,8 @@ std::string table_model(const std::string& cl_data, const std::string& checks) {
       "<independentVarRef varID=\"alpha\"/><dependentVarRef varID=\"CD\"/><functionDefn>"
       "<griddedTableDef><breakpointRefs><bpRef bpID=\"M\"/><bpRef bpID=\"A\"/></breakpointRefs>"
       "<dataTable>0.1 0.2 0.3 0.4\n 0.5 0.6 0.7 0.8</dataTable></griddedTableDef>"
-      "</functionDefn></function>\n" + checks);
+      "</functionDefn></function>\n" +
+      checks);
 }
 
 const std::string k_cl_data = "-1.0, 0.0, 1.0, 1.5";
@@ -135,13 +146,16 @@ TEST(DaveMlModel, TablesInterpolateClampAndExtrapolateAsDeclared) {
 }
 
 std::string check_shot(const std::string& name, double alpha, double cl) {
-  return "<staticShot name=\"" + name + "\"><checkInputs>"
+  return "<staticShot name=\"" + name +
+         "\"><checkInputs>"
          "<signal><signalName>alpha</signalName><signalUnits>deg</signalUnits><signalValue>" +
-         std::to_string(alpha) + "</signalValue></signal>"
+         std::to_string(alpha) +
+         "</signalValue></signal>"
          "<signal><signalName>mach</signalName><signalUnits>nd</signalUnits>"
          "<signalValue>1.0</signalValue></signal></checkInputs><checkOutputs>"
          "<signal><signalName>CL</signalName><signalUnits>nd</signalUnits><signalValue>" +
-         std::to_string(cl) + "</signalValue><tol>1e-6</tol></signal>"
+         std::to_string(cl) +
+         "</signalValue><tol>1e-6</tol></signal>"
          "</checkOutputs></staticShot>\n";
 }
 
@@ -184,7 +198,8 @@ void expect_error(const std::string& xml, const std::string& marker, const std::
 
 TEST(DaveMlModel, MissingBreakpointsAreAnErrorAtTheTable) {
   std::string xml = table_model(k_cl_data, "");
-  xml.replace(xml.find("<bpRef bpID=\"A\"/></breakpointRefs><dataTable>-1"), 17, "<bpRef bpID=\"Q\"/>");
+  xml.replace(xml.find("<bpRef bpID=\"A\"/></breakpointRefs><dataTable>-1"), 17,
+              "<bpRef bpID=\"Q\"/>");
   expect_error(xml, "<griddedTableDef gtID=\"CL_t\"", "unknown breakpoint set (bpID) 'Q'");
 }
 
@@ -195,10 +210,12 @@ TEST(DaveMlModel, TableOfTheWrongSizeIsAnErrorAtTheTable) {
 
 TEST(DaveMlModel, UnknownMathMlElementIsAnErrorAtTheElement) {
   const std::string xml =
-      dave(var("x", "nd") + var("y", "nd", math("<apply><plus/><ci>x</ci>\n<csymbol>g</csymbol>"
-                                                "</apply>")));
+      dave(var("x", "nd") + var("y", "nd",
+                                math("<apply><plus/><ci>x</ci>\n<csymbol>g</csymbol>"
+                                     "</apply>")));
   expect_error(xml, "<csymbol>", "unknown MathML element <csymbol>");
-  const std::string op = dave(var("x", "nd") + var("y", "nd", math("<apply>\n<cot/><ci>x</ci></apply>")));
+  const std::string op =
+      dave(var("x", "nd") + var("y", "nd", math("<apply>\n<cot/><ci>x</ci></apply>")));
   expect_error(op, "<cot/>", "unknown MathML operator <cot/>");
 }
 
@@ -247,6 +264,9 @@ TEST(DaveMlNescModels, BrickDampingIsClpTimesPbOver2V) {
   EXPECT_NEAR(value_of(m, "Cm", in), 0.2 * 0.66667 / 200.0, k_rounding);
   EXPECT_NEAR(value_of(m, "Cn", in), -0.5 * 0.33333 / 200.0, k_rounding);
   EXPECT_EQ(value_of(m, "CD", in), 0.01);
+  // Three divisions by 2 VRW, one product: 3 x (times, divide) + 1 shared product + Cl (3) +
+  // Cm (1) + Cn (3) = 14 instructions, no copies.
+  EXPECT_EQ(m.program().instructions().size(), 14u);
 }
 
 TEST(DaveMlNescModels, TwoStageModelsGiveTheirTablesAndStraightLines) {

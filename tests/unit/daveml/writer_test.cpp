@@ -30,7 +30,8 @@ TEST(DaveMlWriter, WrittenModelReadsBackExactly) {
   w.calculation("sum", "nd", apply("plus", {ci("K"), apply("times", {cn(2.0), ci("x")})}));
   w.table("held", "nd", {WrittenAxis{"x", "rad", {0.0, 1.0, 2.0}, false, false}}, {1.0, 3.0, 2.0});
   w.table("steps", "nd",
-          {WrittenAxis{"x", "rad", {0.0, 1.0}, true, false}, WrittenAxis{"y", "m", {0.0, 10.0}, false, true}},
+          {WrittenAxis{"x", "rad", {0.0, 1.0}, true, false},
+           WrittenAxis{"y", "m", {0.0, 10.0}, false, true}},
           {0.0, 1.0, 2.0, 3.0});
   const Model m = Model::compile(parse_document(w.xml(), "written.dml"));
   EXPECT_EQ(m.header().name, "written & read");

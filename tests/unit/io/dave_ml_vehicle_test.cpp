@@ -25,7 +25,9 @@ namespace fs = std::filesystem;
 /// `alpha_units` on line 3.
 std::string aero_model(const std::string& alpha_units) {
   return "<?xml version=\"1.0\"?>\n<DAVEfunc>\n"
-         "<variableDef name=\"alpha\" varID=\"alpha\" units=\"" + alpha_units + "\"/>\n"
+         "<variableDef name=\"alpha\" varID=\"alpha\" units=\"" +
+         alpha_units +
+         "\"/>\n"
          "<variableDef name=\"S\" varID=\"S\" units=\"ft2\" initialValue=\"2\"/>\n"
          "<variableDef name=\"L\" varID=\"L\" units=\"ft\" initialValue=\"1\"/>\n"
          "<variableDef name=\"CL\" varID=\"CL\" units=\"nd\"><calculation><math>"
@@ -46,8 +48,8 @@ std::string mission(const fs::path& model, const std::string& inputs) {
   return "name: dml\nlaunch:\n  site: {latitude: 0 deg, longitude: 0 deg, altitude: 0 m}\n"
          "environment:\n  gravity: j2\n  atmosphere: none\n"
          "vehicle:\n  stages:\n    - name: s1\n      dry: {mass: 100 kg}\n"
-         "  aerodynamics:\n    - name: body\n      dave_ml:\n        file: " + model.string() +
-         "\n        inputs: " + inputs +
+         "  aerodynamics:\n    - name: body\n      dave_ml:\n        file: " +
+         model.string() + "\n        inputs: " + inputs +
          "\n        outputs: {lift: CL, drag: 0, side_force: 0, roll: 0, pitch: 0, yaw: 0,"
          " reference_area: S, span: L, chord: L}\n"
          "simulation:\n  integrator: {method: rk4, step: 0.01 s}\n  max_time: 1 s\n"
@@ -66,10 +68,10 @@ InputError error_of(const std::string& yaml) {
 
 TEST(DaveMlVehicle, InputsAndReferenceValuesAreConvertedFromTheFileUnits) {
   const fs::path file = write_model("deg.dml", aero_model("deg"));
-  const MissionBuild build = build_mission_parts(parse_config(mission(file, "{alpha: alpha}"),
-                                                              "dml.yaml"));
-  const auto model = std::dynamic_pointer_cast<const vehicle::DaveMlAero>(
-      build.models.find_aero("body"));
+  const MissionBuild build =
+      build_mission_parts(parse_config(mission(file, "{alpha: alpha}"), "dml.yaml"));
+  const auto model =
+      std::dynamic_pointer_cast<const vehicle::DaveMlAero>(build.models.find_aero("body"));
   ASSERT_NE(model, nullptr);
   // 0.1 per degree at 0.05 rad (2.8648 deg); S = 2 ft^2, L = 1 ft.
   constexpr double k_alpha_rad = 0.05;

@@ -32,7 +32,8 @@ DaveMlAeroConfig config() {
   DaveMlAeroConfig c;
   c.name = "program";
   c.program = p;
-  c.inputs = {{AeroQuantity::alpha, alpha, 1.0}, {AeroQuantity::q, q, 1.0},
+  c.inputs = {{AeroQuantity::alpha, alpha, 1.0},
+              {AeroQuantity::q, q, 1.0},
               {AeroQuantity::airspeed, v, 1.0}};
   c.coefficient_slots = {cl, cd, zero, zero, cm, zero};
   c.geometry = BodyAxisGeometry{2.0, 1.0, 1.5, Vec3(0.5, 0.0, 0.0)};
@@ -47,9 +48,9 @@ TEST(DaveMlAero, GivesTheBodyAxisForceAndMomentOfItsCoefficients) {
   b.span_m = 1.0;
   b.chord_m = 1.5;
   b.moment_reference_body_m = Vec3(0.5, 0.0, 0.0);
-  b.lift = Coefficient(interp::Table1D("cl", {interp::Axis{"alpha", "rad", {-1.0, 1.0},
-                                                           interp::Extrapolation::linear}},
-                                       {-2.0, 2.0}, interp::Method::linear));
+  b.lift = Coefficient(interp::Table1D(
+      "cl", {interp::Axis{"alpha", "rad", {-1.0, 1.0}, interp::Extrapolation::linear}}, {-2.0, 2.0},
+      interp::Method::linear));
   b.drag = 0.3;
   b.cmq = -0.5;
   const BodyAxisAero reference(b);
@@ -62,7 +63,8 @@ TEST(DaveMlAero, GivesTheBodyAxisForceAndMomentOfItsCoefficients) {
   in.cg_body_m = Vec3(-0.3, 0.0, 0.01);
   const AeroOutput got = model.evaluate(in);
   const AeroOutput want = reference.evaluate(in);
-  EXPECT_LE((got.force_body_N - want.force_body_N).norm(), k_rounding_rel * want.force_body_N.norm());
+  EXPECT_LE((got.force_body_N - want.force_body_N).norm(),
+            k_rounding_rel * want.force_body_N.norm());
   EXPECT_LE((got.moment_cg_body_Nm - want.moment_cg_body_Nm).norm(),
             k_rounding_rel * want.moment_cg_body_Nm.norm());
   EXPECT_NEAR(model.coefficients(in).pitch, -0.5 * 0.2 * 1.5 / 500.0, 1e-17);

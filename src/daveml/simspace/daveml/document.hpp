@@ -24,24 +24,24 @@ struct Expression {
     piecewise,  ///< `piecewise`: args are (value, condition) pairs, then the `otherwise` value
   };
   Kind kind = Kind::number;
-  std::string op;                 ///< apply: the operator element's name ("plus", "arctan", ...)
-  std::string name;               ///< variable: the varID referred to
-  double value = 0.0;             ///< number: the value
-  bool has_otherwise = false;     ///< piecewise: whether the last argument is `otherwise`
-  std::vector<Expression> args;   ///< operands (apply) or pieces (piecewise)
-  SourceLocation where;           ///< file, line and element path
+  std::string op;                ///< apply: the operator element's name ("plus", "arctan", ...)
+  std::string name;              ///< variable: the varID referred to
+  double value = 0.0;            ///< number: the value
+  bool has_otherwise = false;    ///< piecewise: whether the last argument is `otherwise`
+  std::vector<Expression> args;  ///< operands (apply) or pieces (piecewise)
+  SourceLocation where;          ///< file, line and element path
 };
 
 /// A `variableDef`: a named signal, a constant (initialValue), a calculated value or an input.
 struct VariableDef {
-  std::string var_id;                  ///< the varID other elements refer to
-  std::string name;                    ///< the name attribute (often an AIAA standard name)
-  std::string units;                   ///< the units attribute, as written
-  std::optional<double> initial_value;  ///< initialValue, in `units`
+  std::string var_id;                     ///< the varID other elements refer to
+  std::string name;                       ///< the name attribute (often an AIAA standard name)
+  std::string units;                      ///< the units attribute, as written
+  std::optional<double> initial_value;    ///< initialValue, in `units`
   std::optional<Expression> calculation;  ///< the MathML of `calculation`, if any
-  bool is_input = false;               ///< carries `isInput`
-  bool is_output = false;              ///< carries `isOutput`
-  SourceLocation where;                ///< the variableDef element
+  bool is_input = false;                  ///< carries `isInput`
+  bool is_output = false;                 ///< carries `isOutput`
+  SourceLocation where;                   ///< the variableDef element
 };
 
 /// A `breakpointDef`: the breakpoints of one table axis.
@@ -62,13 +62,13 @@ struct GriddedTableDef {
 
 /// An `independentVarRef` of a function: which variable is an axis and how it is limited.
 struct IndependentVarRef {
-  std::string var_id;                ///< the axis variable
-  std::optional<double> min;         ///< min attribute (axis units)
-  std::optional<double> max;         ///< max attribute
-  bool extrapolate_below = false;    ///< extrapolate = "min" or "both"
-  bool extrapolate_above = false;    ///< extrapolate = "max" or "both"
+  std::string var_id;                    ///< the axis variable
+  std::optional<double> min;             ///< min attribute (axis units)
+  std::optional<double> max;             ///< max attribute
+  bool extrapolate_below = false;        ///< extrapolate = "min" or "both"
+  bool extrapolate_above = false;        ///< extrapolate = "max" or "both"
   std::string interpolation = "linear";  ///< interpolationType
-  SourceLocation where;              ///< the independentVarRef element
+  SourceLocation where;                  ///< the independentVarRef element
 };
 
 /// A `function`: a dependent variable tabulated over independent ones.
@@ -87,21 +87,21 @@ struct FunctionDef {
 
 /// The `fileHeader`: where the model comes from.
 struct FileHeader {
-  std::string name;                     ///< name attribute
-  std::vector<std::string> authors;     ///< "name (org)" of each author
-  std::string creation_date;            ///< creationDate date attribute
-  std::string file_version;             ///< fileVersion text
-  std::string description;              ///< description text, whitespace collapsed
+  std::string name;                        ///< name attribute
+  std::vector<std::string> authors;        ///< "name (org)" of each author
+  std::string creation_date;               ///< creationDate date attribute
+  std::string file_version;                ///< fileVersion text
+  std::string description;                 ///< description text, whitespace collapsed
   std::vector<std::string> modifications;  ///< "modID date: description" per record
   std::vector<std::string> references;     ///< "refID: title" per reference
 };
 
 /// One signal of a check case: a variable and its value (and, for outputs, the tolerance).
 struct CheckSignal {
-  std::string var_id;            ///< varID (or signalName resolved to a varID)
-  double value = 0.0;            ///< signalValue, in the variable's units
+  std::string var_id;               ///< varID (or signalName resolved to a varID)
+  double value = 0.0;               ///< signalValue, in the variable's units
   std::optional<double> tolerance;  ///< tol: the allowed absolute difference
-  SourceLocation where;          ///< the signal element
+  SourceLocation where;             ///< the signal element
 };
 
 /// A `staticShot` of `checkData`: inputs and the outputs the model must give for them.

@@ -1,7 +1,5 @@
 #include "simspace/daveml/document_reader.hpp"
 
-#include <pugixml.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -9,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <numbers>
+#include <pugixml.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -18,10 +17,10 @@ namespace {
 
 /// MathML operators a calculation may apply (their arity is checked when compiling).
 constexpr std::array<std::string_view, 31> k_operators{
-    "plus",  "minus",   "times", "divide", "power", "abs",  "sqrt",     "sin",
-    "cos",   "tan",     "arcsin", "arccos", "arctan", "exp", "ln",       "log",
-    "floor", "ceiling", "min",   "max",    "lt",    "gt",   "leq",      "geq",
-    "eq",    "neq",     "and",   "or",     "not",   "quotient", "rem"};
+    "plus",  "minus",   "times",  "divide", "power",  "abs",      "sqrt", "sin",
+    "cos",   "tan",     "arcsin", "arccos", "arctan", "exp",      "ln",   "log",
+    "floor", "ceiling", "min",    "max",    "lt",     "gt",       "leq",  "geq",
+    "eq",    "neq",     "and",    "or",     "not",    "quotient", "rem"};
 
 /// The element name without a namespace prefix ("mathml2:apply" -> "apply").
 std::string_view local_name(const pugi::xml_node& node) {
@@ -191,8 +190,10 @@ Expression read_apply(const Source& src, const pugi::xml_node& node, const std::
   const std::string op(local_name(kids[0]));
   const std::string op_key = child_key(key, op);
   if (std::find(k_operators.begin(), k_operators.end(), op) == k_operators.end()) {
-    src.fail(kids[0], op_key, "unknown MathML operator <" + op + "/> (docs/dave-ml.md lists "
-                                  "the supported ones)");
+    src.fail(kids[0], op_key,
+             "unknown MathML operator <" + op +
+                 "/> (docs/dave-ml.md lists "
+                 "the supported ones)");
   }
   Expression e = node_of(Expression::Kind::apply, src.at(kids[0], op_key));
   e.op = op;
@@ -224,8 +225,9 @@ Expression read_expression(const Source& src, const pugi::xml_node& node, const 
   if (what == "exponentiale") return number(std::numbers::e);
   if (what == "true") return number(1.0);
   if (what == "false") return number(0.0);
-  src.fail(node, k, "unknown MathML element <" + std::string(what) +
-                        "> (docs/dave-ml.md lists the supported ones)");
+  src.fail(node, k,
+           "unknown MathML element <" + std::string(what) +
+               "> (docs/dave-ml.md lists the supported ones)");
 }
 
 VariableDef read_variable(const Source& src, const pugi::xml_node& node) {
@@ -242,8 +244,8 @@ VariableDef read_variable(const Source& src, const pugi::xml_node& node) {
   if (const pugi::xml_node calc = child_named(node, "calculation")) {
     const std::string calc_key = key + ".calculation";
     const pugi::xml_node math = child_named(calc, "math");
-    const std::vector<pugi::xml_node> kids = math ? element_children(math)
-                                                  : std::vector<pugi::xml_node>{};
+    const std::vector<pugi::xml_node> kids =
+        math ? element_children(math) : std::vector<pugi::xml_node>{};
     if (kids.size() != 1) src.fail(calc, calc_key, "expected one <math> holding one expression");
     v.calculation = read_expression(src, kids[0], calc_key + ".math");
   }
@@ -428,7 +430,8 @@ void read_element(const Source& src, const pugi::xml_node& c, Document& doc) {
     doc.breakpoints.push_back(read_breakpoint(src, c));
   } else if (what == "griddedTableDef") {
     doc.tables.push_back(read_gridded_table(src, c, ""));
-    if (doc.tables.back().gt_id.empty()) src.fail(c, "griddedTableDef", "missing the attribute 'gtID'");
+    if (doc.tables.back().gt_id.empty())
+      src.fail(c, "griddedTableDef", "missing the attribute 'gtID'");
   } else if (what == "function") {
     doc.functions.push_back(read_function(src, c));
   } else if (what == "checkData") {

@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <tuple>
 
 #include "simspace/daveml/document_reader.hpp"
 
@@ -23,17 +26,17 @@ struct FixedOp {
 };
 
 constexpr std::array<FixedOp, 23> k_fixed_ops{{
-    {"divide", 2, OpCode::div},     {"quotient", 2, OpCode::quotient},
-    {"rem", 2, OpCode::rem},        {"lt", 2, OpCode::lt},
-    {"gt", 2, OpCode::gt},          {"leq", 2, OpCode::le},
-    {"geq", 2, OpCode::ge},         {"eq", 2, OpCode::eq},
-    {"neq", 2, OpCode::ne},         {"power", 2, OpCode::pow},
-    {"abs", 1, OpCode::abs},        {"sqrt", 1, OpCode::sqrt},
-    {"sin", 1, OpCode::sin},        {"cos", 1, OpCode::cos},
-    {"tan", 1, OpCode::tan},        {"arcsin", 1, OpCode::asin},
-    {"arccos", 1, OpCode::acos},    {"exp", 1, OpCode::exp},
-    {"ln", 1, OpCode::ln},          {"log", 1, OpCode::log10},
-    {"floor", 1, OpCode::floor},    {"ceiling", 1, OpCode::ceil},
+    {"divide", 2, OpCode::div},  {"quotient", 2, OpCode::quotient},
+    {"rem", 2, OpCode::rem},     {"lt", 2, OpCode::lt},
+    {"gt", 2, OpCode::gt},       {"leq", 2, OpCode::le},
+    {"geq", 2, OpCode::ge},      {"eq", 2, OpCode::eq},
+    {"neq", 2, OpCode::ne},      {"power", 2, OpCode::pow},
+    {"abs", 1, OpCode::abs},     {"sqrt", 1, OpCode::sqrt},
+    {"sin", 1, OpCode::sin},     {"cos", 1, OpCode::cos},
+    {"tan", 1, OpCode::tan},     {"arcsin", 1, OpCode::asin},
+    {"arccos", 1, OpCode::acos}, {"exp", 1, OpCode::exp},
+    {"ln", 1, OpCode::ln},       {"log", 1, OpCode::log10},
+    {"floor", 1, OpCode::floor}, {"ceiling", 1, OpCode::ceil},
     {"not", 1, OpCode::not_},
 }};
 
@@ -157,34 +160,53 @@ class Compiler {
     if (variables_[v].computed) order_.push_back(v);
   }
 
+  /// The slot of `code` applied to slots a, b, c: every slot is written once, before it is
+  /// read, so an instruction already emitted with the same operands is reused.
   std::uint32_t op(OpCode code, std::uint32_t a, std::uint32_t b = 0, std::uint32_t c = 0) {
+    const auto key = std::make_tuple(code, a, b, c);
+    if (const auto it = computed_.find(key); it != computed_.end()) return it->second;
     const std::uint32_t dst = program_.add_slot(k_nan);
     program_.add(Instruction{code, dst, {a, b, c}, 0});
+    computed_.emplace(key, dst);
     return dst;
   }
 
+  /// One slot per distinct constant.
+  std::uint32_t constant(double value) {
+    const auto bits = std::bit_cast<std::uint64_t>(value);
+    if (const auto it = constants_.find(bits); it != constants_.end()) return it->second;
+    const std::uint32_t slot = program_.add_slot(value);
+    constants_.emplace(bits, slot);
+    return slot;
+  }
+
+  /// A calculated variable becomes the slot of its expression's result (no copy): the
+  /// expressions that read it are emitted after it and take its slot then.
   void emit_definition(std::size_t v) {
-    const std::uint32_t dst = variables_[v].slot;
     if (defs_[v].function != nullptr) {
-      emit_function(*defs_[v].function, dst);
+      emit_function(*defs_[v].function, variables_[v].slot);
       return;
     }
-    program_.add(Instruction{OpCode::copy, dst, {emit(*defs_[v].calculation), 0, 0}, 0});
+    variables_[v].slot = emit(*defs_[v].calculation);
   }
 
   std::uint32_t emit(const Expression& e) {
     switch (e.kind) {
-      case Expression::Kind::number: return program_.add_slot(e.value);
-      case Expression::Kind::variable: return variables_[lookup(e.name, e.where)].slot;
-      case Expression::Kind::piecewise: return emit_piecewise(e);
-      case Expression::Kind::apply: break;
+      case Expression::Kind::number:
+        return constant(e.value);
+      case Expression::Kind::variable:
+        return variables_[lookup(e.name, e.where)].slot;
+      case Expression::Kind::piecewise:
+        return emit_piecewise(e);
+      case Expression::Kind::apply:
+        break;
     }
     return emit_apply(e);
   }
 
   std::uint32_t emit_piecewise(const Expression& e) {
     std::size_t n = e.args.size();
-    std::uint32_t acc = e.has_otherwise ? emit(e.args[--n]) : program_.add_slot(k_nan);
+    std::uint32_t acc = e.has_otherwise ? emit(e.args[--n]) : constant(k_nan);
     for (std::size_t k = n; k >= 2; k -= 2) {
       const std::uint32_t value = emit(e.args[k - 2]);
       const std::uint32_t condition = emit(e.args[k - 1]);
@@ -194,8 +216,8 @@ class Compiler {
   }
 
   [[noreturn]] void arity_error(const Expression& e, const std::string& expected) const {
-    throw InputError(e.where, fmt::format("<{}/> takes {}, got {} operand(s)", e.op, expected,
-                                          e.args.size()));
+    throw InputError(
+        e.where, fmt::format("<{}/> takes {}, got {} operand(s)", e.op, expected, e.args.size()));
   }
 
   std::uint32_t emit_apply(const Expression& e) {
@@ -253,15 +275,15 @@ class Compiler {
   }
 
   /// The axis of one independent variable, and the slot holding its (limited) coordinate.
-  std::pair<interp::Axis, std::uint32_t> axis(const IndependentVarRef& ref,
-                                              std::vector<double> bps, const std::string& units) {
+  std::pair<interp::Axis, std::uint32_t> axis(const IndependentVarRef& ref, std::vector<double> bps,
+                                              const std::string& units) {
     double lo = ref.min.value_or(-k_inf);
     double hi = ref.max.value_or(k_inf);
     if (!ref.extrapolate_below) lo = std::max(lo, bps.front());
     if (!ref.extrapolate_above) hi = std::min(hi, bps.back());
     std::uint32_t x = variables_[lookup(ref.var_id, ref.where)].slot;
     if (std::isfinite(lo) || std::isfinite(hi)) {
-      x = op(OpCode::clamp, x, program_.add_slot(lo), program_.add_slot(hi));
+      x = op(OpCode::clamp, x, constant(lo), constant(hi));
     }
     const bool linear = ref.extrapolate_below || ref.extrapolate_above;
     return {interp::Axis{ref.var_id, units, std::move(bps),
@@ -277,12 +299,14 @@ class Compiler {
   std::unordered_map<std::string, std::size_t>& index_;
   std::vector<Definition> defs_;
   std::vector<std::size_t> order_;
+  std::map<std::tuple<OpCode, std::uint32_t, std::uint32_t, std::uint32_t>, std::uint32_t>
+      computed_;
+  std::unordered_map<std::uint64_t, std::uint32_t> constants_;
 };
 
 template <std::size_t N>
-std::uint32_t add_table(Program& program, const std::string& name,
-                        std::vector<interp::Axis>& axes, std::vector<double> data,
-                        const std::vector<interp::Method>& methods) {
+std::uint32_t add_table(Program& program, const std::string& name, std::vector<interp::Axis>& axes,
+                        std::vector<double> data, const std::vector<interp::Method>& methods) {
   std::array<interp::Axis, N> a;
   std::array<interp::Method, N> m;
   for (std::size_t k = 0; k < N; ++k) {
@@ -324,9 +348,12 @@ void Compiler::emit_function(const FunctionDef& f, std::uint32_t dst) {
   const std::string name = f.name.empty() ? f.dependent_var_id : f.name;
   const auto build = [&]() -> Instruction {
     switch (n) {
-      case 1: return {OpCode::table1, dst, args, add_table<1>(program_, name, axes, data, methods)};
-      case 2: return {OpCode::table2, dst, args, add_table<2>(program_, name, axes, data, methods)};
-      default: return {OpCode::table3, dst, args, add_table<3>(program_, name, axes, data, methods)};
+      case 1:
+        return {OpCode::table1, dst, args, add_table<1>(program_, name, axes, data, methods)};
+      case 2:
+        return {OpCode::table2, dst, args, add_table<2>(program_, name, axes, data, methods)};
+      default:
+        return {OpCode::table3, dst, args, add_table<3>(program_, name, axes, data, methods)};
     }
   };
   try {
@@ -338,7 +365,9 @@ void Compiler::emit_function(const FunctionDef& f, std::uint32_t dst) {
 
 }  // namespace
 
-Model Model::load(const std::filesystem::path& file) { return compile(read_document(file)); }
+Model Model::load(const std::filesystem::path& file) {
+  return compile(read_document(file));
+}
 
 Model Model::compile(Document document) {
   Model m;
@@ -381,7 +410,12 @@ void Model::verify(const std::vector<CheckShot>& shots) const {
   for (const CheckShot& shot : shots) {
     std::vector<std::pair<std::uint32_t, double>> inputs;
     for (const CheckSignal& s : shot.inputs) {
-      inputs.emplace_back(signal_variable(*this, s).slot, s.value);
+      const Variable& v = signal_variable(*this, s);
+      if (v.computed) {
+        throw InputError(s.where, "check case '" + shot.name + "' sets '" + v.var_id +
+                                      "', which the model computes");
+      }
+      inputs.emplace_back(v.slot, s.value);
     }
     const std::vector<double> slots = evaluate(inputs);
     for (const CheckSignal& s : shot.outputs) {

@@ -26,10 +26,12 @@ inline constexpr double k_default_check_tolerance = 1e-6;
 
 /// One variable of a compiled model.
 struct Variable {
-  std::string var_id;   ///< varID
-  std::string name;     ///< name attribute
-  std::string units;    ///< units attribute, as written (values in the slots are in these units)
-  std::uint32_t slot = 0;  ///< its slot in the program
+  std::string var_id;  ///< varID
+  std::string name;    ///< name attribute
+  std::string units;   ///< units attribute, as written (values in the slots are in these units)
+  /// Its slot in the program; a calculated variable's is its expression's result (a variable
+  /// defined as another, or as a constant, shares that slot).
+  std::uint32_t slot = 0;
   /// Neither calculated nor tabulated nor given an initialValue: the caller must set it.
   bool free_input = false;
   /// Calculated or tabulated (its value is the program's result); else an input or constant.
@@ -50,17 +52,19 @@ class Model {
   /// As load, from a document already read.
   static Model compile(Document document);
 
-  const std::string& file() const noexcept { return file_; }             ///< the source
-  const FileHeader& header() const noexcept { return header_; }          ///< provenance
-  const Program& program() const noexcept { return program_; }           ///< the compiled code
+  const std::string& file() const noexcept { return file_; }     ///< the source
+  const FileHeader& header() const noexcept { return header_; }  ///< provenance
+  const Program& program() const noexcept { return program_; }   ///< the compiled code
   std::span<const Variable> variables() const noexcept { return variables_; }  ///< file order
-  std::size_t check_shot_count() const noexcept { return check_shots_; }  ///< shots verified
+  std::size_t check_shot_count() const noexcept { return check_shots_; }       ///< shots verified
 
   /// The variable with varID `var_id`, or nullptr.
   const Variable* find(std::string_view var_id) const;
 
   /// Evaluates the model once with the given (slot, value in file units) inputs and returns
-  /// every slot (for loading and checking; a flight uses program() with its own slots).
+  /// every slot (for loading and checking; a flight uses program() with its own slots). The
+  /// inputs must be slots of variables that are not computed: a computed variable's slot is
+  /// that of its expression's result, which may be shared.
   std::vector<double> evaluate(std::span<const std::pair<std::uint32_t, double>> inputs) const;
 
  private:

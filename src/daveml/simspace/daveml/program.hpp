@@ -61,9 +61,9 @@ enum class OpCode : std::uint8_t {
 /// One step of a program.
 struct Instruction {
   OpCode code = OpCode::copy;
-  std::uint32_t dst = 0;                  ///< result slot
-  std::array<std::uint32_t, 3> arg{};     ///< operand slots (unused ones 0)
-  std::uint32_t table = 0;                ///< index of the table of a table1/2/3 instruction
+  std::uint32_t dst = 0;               ///< result slot
+  std::array<std::uint32_t, 3> arg{};  ///< operand slots (unused ones 0)
+  std::uint32_t table = 0;             ///< index of the table of a table1/2/3 instruction
 };
 
 /// See the file comment. Built by daveml::Model; read by the flight models and tests.

@@ -23,11 +23,20 @@ std::string escaped(std::string_view text) {
   std::string out;
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -35,9 +44,13 @@ std::string escaped(std::string_view text) {
 
 }  // namespace
 
-std::string ci(std::string_view var_id) { return fmt::format("<ci>{}</ci>", var_id); }
+std::string ci(std::string_view var_id) {
+  return fmt::format("<ci>{}</ci>", var_id);
+}
 
-std::string cn(double value) { return fmt::format("<cn>{}</cn>", value); }
+std::string cn(double value) {
+  return fmt::format("<cn>{}</cn>", value);
+}
 
 std::string apply(std::string_view op, std::initializer_list<std::string> args) {
   std::string out = fmt::format("<apply><{}/>", op);
@@ -73,8 +86,8 @@ void Writer::calculation(const std::string& var_id, std::string_view units,
 void Writer::table(const std::string& var_id, std::string_view units,
                    const std::vector<WrittenAxis>& axes, const std::vector<double>& data) {
   variables_ += fmt::format(
-      "  <variableDef name=\"{0}\" varID=\"{0}\" units=\"{1}\"><isOutput/></variableDef>\n",
-      var_id, units);
+      "  <variableDef name=\"{0}\" varID=\"{0}\" units=\"{1}\"><isOutput/></variableDef>\n", var_id,
+      units);
   std::string refs;
   std::string independents;
   for (const WrittenAxis& a : axes) {

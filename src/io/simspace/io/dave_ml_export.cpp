@@ -97,11 +97,11 @@ std::string write_table_stage(const vehicle::StageConfig& s, const fs::path& dir
 std::string table_yaml(const interp::Table1D& table, const char* x, const char* x_unit,
                        const char* y, const char* y_unit) {
   const std::string values = fmt::format("[{}]", fmt::join(table.data(), ", "));
-  return fmt::format("{{{}: {{values: [{}], unit: {}}}, {}: {}, method: {}, extrapolation: {}}}",
-                     x, fmt::join(table.axes()[0].breakpoints, ", "), x_unit, y,
-                     *y_unit == '\0' ? values : fmt::format("{{values: {}, unit: {}}}", values, y_unit),
-                     interp::to_string(table.method()),
-                     interp::to_string(table.axes()[0].extrapolation));
+  return fmt::format(
+      "{{{}: {{values: [{}], unit: {}}}, {}: {}, method: {}, extrapolation: {}}}", x,
+      fmt::join(table.axes()[0].breakpoints, ", "), x_unit, y,
+      *y_unit == '\0' ? values : fmt::format("{{values: {}, unit: {}}}", values, y_unit),
+      interp::to_string(table.method()), interp::to_string(table.axes()[0].extrapolation));
 }
 
 std::string placement_yaml(double xi, double eta, const Vec3& point) {
@@ -125,7 +125,8 @@ std::string motor_yaml(const vehicle::LiquidMotorConfig& m) {
       "Pa, isp_gravity: {} m/s^2, {}",
       m.name, m.vacuum_thrust_N, m.vacuum_isp_s, m.sea_level_pressure_pa, m.isp_gravity_m_s2,
       placement_yaml(m.misalignment_xi_rad, m.misalignment_eta_rad, m.thrust_point_body_m));
-  if (m.nozzle_exit_area_m2 > 0.0) out += fmt::format(", nozzle_exit_area: {} m^2", m.nozzle_exit_area_m2);
+  if (m.nozzle_exit_area_m2 > 0.0)
+    out += fmt::format(", nozzle_exit_area: {} m^2", m.nozzle_exit_area_m2);
   if (m.sea_level_thrust_N) out += fmt::format(", sea_level_thrust: {} N", *m.sea_level_thrust_N);
   if (m.sea_level_isp_s) out += fmt::format(", sea_level_isp: {} s", *m.sea_level_isp_s);
   if (m.throttle_vs_time_s) {
@@ -141,8 +142,9 @@ std::string motor_yaml(const vehicle::LiquidMotorConfig& m) {
 class AeroFile {
  public:
   explicit AeroFile(const std::string& name)
-      : name_(name), writer_(name + "_aero", "Aerodynamic model " + name +
-                                                  " (body/wind-axis coefficients, SI)") {}
+      : name_(name),
+        writer_(name + "_aero",
+                "Aerodynamic model " + name + " (body/wind-axis coefficients, SI)") {}
 
   daveml::Writer& writer() { return writer_; }
 
@@ -172,16 +174,15 @@ class AeroFile {
                             std::string(interp::to_string(m)) + " (DAVE-ML: linear or floor)");
         }
         if (a.extrapolation == interp::Extrapolation::error) {
-          refuse(name_, "table '" + table.name() + "' refuses extrapolation, which DAVE-ML "
-                                                   "cannot say");
+          refuse(name_, "table '" + table.name() +
+                            "' refuses extrapolation, which DAVE-ML "
+                            "cannot say");
         }
         const auto q = vehicle::aero_quantity_from_name(a.name);
         if (!q) refuse(name_, "table '" + table.name() + "' has an axis '" + a.name + "'");
-        axes.push_back(daveml::WrittenAxis{input(a.name),
-                                           std::string(*daveml::dml_spelling(vehicle::si_unit(*q))),
-                                           a.breakpoints,
-                                           a.extrapolation == interp::Extrapolation::linear,
-                                           m == interp::Method::step});
+        axes.push_back(daveml::WrittenAxis{
+            input(a.name), std::string(*daveml::dml_spelling(vehicle::si_unit(*q))), a.breakpoints,
+            a.extrapolation == interp::Extrapolation::linear, m == interp::Method::step});
       }
       writer_.table(id, units, axes, table.data());
     };
@@ -209,7 +210,9 @@ class AeroFile {
   std::set<std::string> inputs_;
 };
 
-bool is_zero(const vehicle::Coefficient& c) { return c.constant() && *c.constant() == 0.0; }
+bool is_zero(const vehicle::Coefficient& c) {
+  return c.constant() && *c.constant() == 0.0;
+}
 
 /// `rate * b / (2 V)` for a body rate input and a reference length variable.
 std::string reduced_rate(AeroFile& f, const char* rate, const char* length) {
@@ -223,14 +226,12 @@ std::string write_body_axis(const vehicle::BodyAxisAeroConfig& c, const fs::path
   w.constant("SREF", "m2", c.reference_area_m2);
   w.constant("BSPAN", "m", c.span_m);
   w.constant("CBAR", "m", c.chord_m);
-  std::array<std::string, 6> out{f.coefficient("CL", c.lift, "nd"),
-                                 f.coefficient("CD", c.drag, "nd"),
-                                 f.coefficient("CY", c.side_force, "nd"),
-                                 f.coefficient("Cl_static", c.roll, "nd"),
-                                 f.coefficient("Cm_static", c.pitch, "nd"),
-                                 f.coefficient("Cn_static", c.yaw, "nd")};
-  const bool damped = !(is_zero(c.clp) && is_zero(c.clr) && is_zero(c.cmq) && is_zero(c.cnp) &&
-                        is_zero(c.cnr));
+  std::array<std::string, 6> out{
+      f.coefficient("CL", c.lift, "nd"),         f.coefficient("CD", c.drag, "nd"),
+      f.coefficient("CY", c.side_force, "nd"),   f.coefficient("Cl_static", c.roll, "nd"),
+      f.coefficient("Cm_static", c.pitch, "nd"), f.coefficient("Cn_static", c.yaw, "nd")};
+  const bool damped =
+      !(is_zero(c.clp) && is_zero(c.clr) && is_zero(c.cmq) && is_zero(c.cnp) && is_zero(c.cnr));
   if (damped) {
     // The totals of BodyAxisAero: C_l + C_lp p b/2V + C_lr r b/2V, and so on.
     const std::string clp = f.coefficient("Clp", c.clp, "_rad");
@@ -285,9 +286,10 @@ std::string write_rocket(const vehicle::RocketAeroConfig& c, const fs::path& dir
   w.calculation("FY", "nd", apply("minus", {t(ci(cna), ci(f.input("alpha_y")))}));
   w.calculation("FZ", "nd", apply("minus", {t(ci(cna), ci(f.input("alpha_p")))}));
   const std::string sa = apply("sin", {a}), ca_ = apply("cos", {a});
-  w.calculation("CD", "nd",
-                apply("divide", {apply("minus", {apply("plus", {t(ca_, ci("FX")), t(sa, ci("FZ"))})}),
-                                 apply("cos", {b})}));
+  w.calculation(
+      "CD", "nd",
+      apply("divide", {apply("minus", {apply("plus", {t(ca_, ci("FX")), t(sa, ci("FZ"))})}),
+                       apply("cos", {b})}));
   w.calculation("CL", "nd", apply("minus", {t(sa, ci("FX")), t(ca_, ci("FZ"))}));
   w.calculation("CY", "nd", apply("plus", {ci("FY"), t(ci("CD"), apply("sin", {b}))}));
   // Moments about the body origin over qSD: r_cp x F, the static terms, D/2V times the rates.
@@ -297,9 +299,10 @@ std::string write_rocket(const vehicle::RocketAeroConfig& c, const fs::path& dir
   w.calculation("Cl", "nd",
                 apply("plus", {t(ci(c1), ci("alpha_y")),
                                t(ci("RATE"), apply("plus", {t(ci(c2), p), t(ci(c3), r)}))}));
-  w.calculation("Cm", "nd",
-                apply("plus", {apply("divide", {apply("minus", {t(ci(xcp), ci("FZ"))}), ci("CBAR")}),
-                               t(ci(c4), ci("alpha_p")), t(ci("RATE"), t(ci(c5), q))}));
+  w.calculation(
+      "Cm", "nd",
+      apply("plus", {apply("divide", {apply("minus", {t(ci(xcp), ci("FZ"))}), ci("CBAR")}),
+                     t(ci(c4), ci("alpha_p")), t(ci("RATE"), t(ci(c5), q))}));
   w.calculation("Cn", "nd",
                 apply("plus", {apply("divide", {t(ci(xcp), ci("FY")), ci("CBAR")}),
                                t(ci("RATE"), t(ci(c7), r))}));
@@ -322,9 +325,10 @@ std::string write_aero(const vehicle::AeroModel& model, const fs::path& dir) {
 void export_dave_ml(const VehicleModels& models, const fs::path& dir) {
   fs::create_directories(dir);
   const vehicle::Vehicle& v = *models.vehicle;
-  std::string yaml = "# Written by simspace export-dml (docs/dave-ml.md): the vehicle's mass "
-                     "properties and\n# aerodynamic models as DAVE-ML files beside this one.\n"
-                     "vehicle:\n  stages:\n";
+  std::string yaml =
+      "# Written by simspace export-dml (docs/dave-ml.md): the vehicle's mass "
+      "properties and\n# aerodynamic models as DAVE-ML files beside this one.\n"
+      "vehicle:\n  stages:\n";
   for (std::size_t i = 0; i < v.stage_count(); ++i) {
     const vehicle::StageConfig& s = v.stage(i);
     yaml += "    - name: " + s.name + "\n";
@@ -333,8 +337,9 @@ void export_dave_ml(const VehicleModels& models, const fs::path& dir) {
     } else {
       yaml += "      dry: {dave_ml: " + write_part(s.dry, dir, s.name + "_dry") + "}\n";
       if (s.propellant.mass_kg > 0.0) {
-        yaml += "      propellant: {dave_ml: " +
-                write_part(s.propellant, dir, s.name + "_propellant") + "}\n";
+        yaml +=
+            "      propellant: {dave_ml: " + write_part(s.propellant, dir, s.name + "_propellant") +
+            "}\n";
       }
     }
     if (!s.motors.empty()) yaml += "      motors:\n";
@@ -345,8 +350,8 @@ void export_dave_ml(const VehicleModels& models, const fs::path& dir) {
   if (v.item_count() > 0) yaml += "  items:\n";
   for (std::size_t i = 0; i < v.item_count(); ++i) {
     const vehicle::ItemConfig& item = v.item(i);
-    yaml += "    - {name: " + item.name + ", dave_ml: " + write_part(item.mass, dir, item.name) +
-            "}\n";
+    yaml +=
+        "    - {name: " + item.name + ", dave_ml: " + write_part(item.mass, dir, item.name) + "}\n";
   }
   if (!models.aerodynamics.empty()) yaml += "  aerodynamics:\n";
   for (const auto& model : models.aerodynamics) {
@@ -354,7 +359,8 @@ void export_dave_ml(const VehicleModels& models, const fs::path& dir) {
   }
   std::ofstream out(dir / "vehicle.yaml");
   out << yaml;
-  if (!out) throw InputError(SourceLocation{(dir / "vehicle.yaml").string(), 0, ""}, "cannot write");
+  if (!out)
+    throw InputError(SourceLocation{(dir / "vehicle.yaml").string(), 0, ""}, "cannot write");
 }
 
 }  // namespace simspace::io

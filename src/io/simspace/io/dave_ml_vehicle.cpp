@@ -36,8 +36,9 @@ daveml::Model load_model(const ConfigNode& node) {
 daveml::Unit unit_of(const daveml::Variable& v) {
   const std::optional<daveml::Unit> unit = daveml::find_unit(v.units);
   if (!unit) {
-    throw InputError(v.where, "unknown units '" + v.units + "' (docs/dave-ml.md lists the known "
-                              "ones)");
+    throw InputError(v.where, "unknown units '" + v.units +
+                                  "' (docs/dave-ml.md lists the known "
+                                  "ones)");
   }
   return *unit;
 }
@@ -45,7 +46,8 @@ daveml::Unit unit_of(const daveml::Variable& v) {
 const daveml::Variable& variable_at(const daveml::Model& model, const ConfigNode& value) {
   const std::string& id = value.as_string();
   const daveml::Variable* v = model.find(id);
-  if (v == nullptr) fail_at(value, "the DAVE-ML model " + model.file() + " has no varID '" + id + "'");
+  if (v == nullptr)
+    fail_at(value, "the DAVE-ML model " + model.file() + " has no varID '" + id + "'");
   return *v;
 }
 
@@ -75,6 +77,9 @@ Constants read_inputs(const daveml::Model& model, const ConfigNode& parent, Flig
     for (const ConfigNode& entry : inputs->entries()) {
       const daveml::Variable* v = model.find(entry.name());
       if (v == nullptr) fail_at(entry, "the DAVE-ML model has no varID '" + entry.name() + "'");
+      if (v->computed) {
+        fail_at(entry, "'" + entry.name() + "' is computed by the DAVE-ML model, not an input");
+      }
       if (is_number(entry)) {
         constants.emplace_back(v->slot, entry.as_double());
       } else if (!flight(*v, entry)) {
@@ -135,8 +140,8 @@ double reference_value(const daveml::Model& model, const ConfigNode& d, std::str
   };
   const double value = at(0.0);
   if (!(std::isfinite(value) && value > 0.0 && value == at(1.0))) {
-    fail_at(node, fmt::format("{} is {}: it must be > 0 and not depend on flight inputs", key,
-                              value));
+    fail_at(node,
+            fmt::format("{} is {}: it must be > 0 and not depend on flight inputs", key, value));
   }
   return value;
 }
@@ -157,7 +162,7 @@ std::shared_ptr<const vehicle::AeroModel> read_dave_ml_aero(const ConfigNode& en
   });
   auto program = std::make_shared<daveml::Program>(model.program());
   const ConfigNode& outputs = d.at("outputs", "the outputs map");
-  constexpr std::array<std::string_view, 6> k_coefficients{"lift", "drag", "side_force",
+  constexpr std::array<std::string_view, 6> k_coefficients{"lift", "drag",  "side_force",
                                                            "roll", "pitch", "yaw"};
   for (std::size_t k = 0; k < k_coefficients.size(); ++k) {
     const Output out = read_output(model, outputs, k_coefficients[k], "", true);
@@ -223,7 +228,8 @@ class MassModel {
   vehicle::MassProperties remove_upper(const vehicle::MassProperties& whole) const {
     double m = whole.mass_kg;
     Vec3 moment = whole.mass_kg * whole.cg_body_m;
-    Mat3 j = whole.inertia_cg_body_kg_m2 + vehicle::parallel_axis_term(whole.mass_kg, whole.cg_body_m);
+    Mat3 j =
+        whole.inertia_cg_body_kg_m2 + vehicle::parallel_axis_term(whole.mass_kg, whole.cg_body_m);
     for (const vehicle::MassProperties& u : upper_) {
       m -= u.mass_kg;
       moment -= u.mass_kg * u.cg_body_m;
@@ -277,8 +283,8 @@ vehicle::StageMassTable tabulate(const std::vector<double>& grid,
                                  interp::Method method, const std::string& stage) {
   constexpr std::array<std::string_view, 9> k_names{"cg_x", "cg_y", "cg_z", "ixx", "iyy",
                                                     "izz",  "ixy",  "ixz",  "iyz"};
-  constexpr std::array<std::pair<int, int>, 6> k_inertia{{{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2},
-                                                          {1, 2}}};
+  constexpr std::array<std::pair<int, int>, 6> k_inertia{
+      {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}}};
   const auto column = [&](std::size_t k) {
     std::vector<double> values;
     for (const vehicle::MassProperties& p : samples) {
@@ -355,14 +361,13 @@ vehicle::MassProperties full_stage(const vehicle::StageConfig& stage) {
 
 void read_dave_ml_thrust(const ConfigNode& node, vehicle::LiquidMotorConfig& motor) {
   const daveml::Model model = load_model(node);
-  const Constants constants = read_inputs(
-      model, node, [](const daveml::Variable&, const ConfigNode&) { return false; });
+  const Constants constants =
+      read_inputs(model, node, [](const daveml::Variable&, const ConfigNode&) { return false; });
   const ConfigNode& outputs = node.at("outputs", "the outputs map");
   const std::vector<double> slots = model.evaluate(constants);
   const double thrust_N = read_output(model, outputs, "thrust", "N", true).value(slots);
   const double flow_kg_s = read_output(model, outputs, "mass_flow", "kg/s", true).value(slots);
-  if (!(std::isfinite(thrust_N) && thrust_N > 0.0 && std::isfinite(flow_kg_s) &&
-        flow_kg_s > 0.0)) {
+  if (!(std::isfinite(thrust_N) && thrust_N > 0.0 && std::isfinite(flow_kg_s) && flow_kg_s > 0.0)) {
     fail_at(outputs, fmt::format("the model gives a thrust of {} N and a flow of {} kg/s with "
                                  "these inputs; both must be > 0",
                                  thrust_N, flow_kg_s));

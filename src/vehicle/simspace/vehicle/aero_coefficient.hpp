@@ -42,13 +42,9 @@ class Coefficient {
   /// The value of a constant coefficient (nullptr when tabulated).
   const double* constant() const noexcept { return std::get_if<double>(&source_); }
   /// The table of a coefficient over one flight variable (nullptr otherwise).
-  const interp::Table1D* table1d() const noexcept {
-    return std::get_if<interp::Table1D>(&source_);
-  }
+  const interp::Table1D* table1d() const noexcept { return std::get_if<interp::Table1D>(&source_); }
   /// The table of a coefficient over two flight variables (nullptr otherwise).
-  const interp::Table2D* table2d() const noexcept {
-    return std::get_if<interp::Table2D>(&source_);
-  }
+  const interp::Table2D* table2d() const noexcept { return std::get_if<interp::Table2D>(&source_); }
   /// The flight variables of a table's axes, in axis order (unused entries for a constant).
   const std::array<FlightVariable, 2>& variables() const noexcept { return variables_; }
 

@@ -46,18 +46,30 @@ std::string_view si_unit(AeroQuantity quantity) {
 
 double aero_quantity_value(AeroQuantity quantity, const AeroInput& in) {
   switch (quantity) {
-    case AeroQuantity::mach: return in.mach;
-    case AeroQuantity::alpha: return in.alpha_rad;
-    case AeroQuantity::beta: return in.beta_rad;
-    case AeroQuantity::alpha_total: return in.alpha_total_rad;
-    case AeroQuantity::alpha_p: return in.alpha_p_rad;
-    case AeroQuantity::alpha_y: return in.alpha_y_rad;
-    case AeroQuantity::altitude: return in.altitude_m;
-    case AeroQuantity::airspeed: return in.airspeed_m_s;
-    case AeroQuantity::qbar: return in.qbar_pa;
-    case AeroQuantity::p: return in.omega_rel_body_rad_s.x();
-    case AeroQuantity::q: return in.omega_rel_body_rad_s.y();
-    case AeroQuantity::r: return in.omega_rel_body_rad_s.z();
+    case AeroQuantity::mach:
+      return in.mach;
+    case AeroQuantity::alpha:
+      return in.alpha_rad;
+    case AeroQuantity::beta:
+      return in.beta_rad;
+    case AeroQuantity::alpha_total:
+      return in.alpha_total_rad;
+    case AeroQuantity::alpha_p:
+      return in.alpha_p_rad;
+    case AeroQuantity::alpha_y:
+      return in.alpha_y_rad;
+    case AeroQuantity::altitude:
+      return in.altitude_m;
+    case AeroQuantity::airspeed:
+      return in.airspeed_m_s;
+    case AeroQuantity::qbar:
+      return in.qbar_pa;
+    case AeroQuantity::p:
+      return in.omega_rel_body_rad_s.x();
+    case AeroQuantity::q:
+      return in.omega_rel_body_rad_s.y();
+    case AeroQuantity::r:
+      return in.omega_rel_body_rad_s.z();
   }
   return std::nan("");  // unreachable: every enumerator is handled above
 }

@@ -52,9 +52,9 @@ struct DaveMlAeroInput {
 
 /// What a DaveMlAero needs; io builds it from a `dave_ml:` aerodynamics entry.
 struct DaveMlAeroConfig {
-  std::string name;                                  ///< model name, key of its errors
-  std::shared_ptr<const daveml::Program> program;    ///< the compiled model (non-null)
-  std::vector<DaveMlAeroInput> inputs;               ///< flight quantities fed in
+  std::string name;                                ///< model name, key of its errors
+  std::shared_ptr<const daveml::Program> program;  ///< the compiled model (non-null)
+  std::vector<DaveMlAeroInput> inputs;             ///< flight quantities fed in
   /// Inputs held constant: (slot, value in the file's units).
   std::vector<std::pair<std::uint32_t, double>> constants;
   /// Slots of the dimensionless coefficients lift, drag, side force, roll, pitch, yaw (the
