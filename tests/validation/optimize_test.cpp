@@ -177,6 +177,19 @@ TEST(OptimizeSlv3, MaximumPayloadTo400KmUnderTheDynamicPressureLimit) {
   fs::remove_all(dir);
 }
 
+/// Two solves that must be the same bit for bit: the same runs, iterates (their values, run
+/// counts and constraint values) and result.
+void expect_the_same_solve(const trajopt::MissionNlpResult& a, const trajopt::MissionNlpResult& b) {
+  EXPECT_EQ(a.simulations, b.simulations);
+  ASSERT_EQ(a.iterations.size(), b.iterations.size());
+  for (std::size_t k = 0; k < a.iterations.size(); ++k) {
+    EXPECT_EQ(a.iterations[k].point.values_si, b.iterations[k].point.values_si) << k;
+    EXPECT_EQ(a.iterations[k].simulations, b.iterations[k].simulations) << k;
+    EXPECT_EQ(a.iterations[k].point.constraints, b.iterations[k].point.constraints) << k;
+  }
+  EXPECT_EQ(a.values_si, b.values_si);
+}
+
 // The runs of a gradient fly together on threads, each with its own copy of the mission; the
 // cache answers the solver in its own order, so the solve is the same bit for bit.
 TEST(OptimizeSlv3, ThreadsChangeNothingButTheWallTime) {
@@ -185,15 +198,8 @@ TEST(OptimizeSlv3, ThreadsChangeNothingButTheWallTime) {
   one.threads = 1;
   trajopt::MissionNlpOptions two = p->options;
   two.threads = 2;
-  const trajopt::MissionNlpResult a = trajopt::solve_mission_nlp(p->nlp, one);
-  const trajopt::MissionNlpResult b = trajopt::solve_mission_nlp(p->nlp, two);
-  EXPECT_EQ(a.simulations, b.simulations);
-  ASSERT_EQ(a.iterations.size(), b.iterations.size());
-  for (std::size_t k = 0; k < a.iterations.size(); ++k) {
-    EXPECT_EQ(a.iterations[k].point.values_si, b.iterations[k].point.values_si) << k;
-    EXPECT_EQ(a.iterations[k].simulations, b.iterations[k].simulations) << k;
-  }
-  EXPECT_EQ(a.values_si, b.values_si);
+  expect_the_same_solve(trajopt::solve_mission_nlp(p->nlp, one),
+                        trajopt::solve_mission_nlp(p->nlp, two));
 }
 
 // Runs that differ from a cached one only from some phase on resume it at that phase's
@@ -208,13 +214,7 @@ TEST(OptimizeSlv3, ResumedRunsChangeNothingButTheCost) {
   resumed.threads = 1;
   const trajopt::MissionNlpResult a = trajopt::solve_mission_nlp(p->nlp, whole);
   const trajopt::MissionNlpResult b = trajopt::solve_mission_nlp(p->nlp, resumed);
-  EXPECT_EQ(a.simulations, b.simulations);
-  ASSERT_EQ(a.iterations.size(), b.iterations.size());
-  for (std::size_t k = 0; k < a.iterations.size(); ++k) {
-    EXPECT_EQ(a.iterations[k].point.values_si, b.iterations[k].point.values_si) << k;
-    EXPECT_EQ(a.iterations[k].point.constraints, b.iterations[k].point.constraints) << k;
-  }
-  EXPECT_EQ(a.values_si, b.values_si);
+  expect_the_same_solve(a, b);
   EXPECT_EQ(a.resumed_simulations, 0);
   // Four of the six variables act from a later phase: most difference runs resume.
   EXPECT_GT(b.resumed_simulations, b.simulations / 3);

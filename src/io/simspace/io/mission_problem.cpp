@@ -580,6 +580,24 @@ std::vector<int> first_phases(const MissionProblem& p) {
   return out;
 }
 
+/// The runs of a problem through `parameters` (one thread's handles): whole, and resumed at a
+/// phase checkpoint, both with the optimiser's run options.
+trajopt::MissionRuns mission_runs(std::shared_ptr<MissionParameters> parameters,
+                                  const std::vector<MissionKeyVariable>& keys,
+                                  const sim::RunOptions& options) {
+  trajopt::MissionRuns runs;
+  runs.simulate = [parameters, keys, options](const std::vector<double>& values) {
+    const sim::FlightModel model(parameters->apply(mission_key_values(keys, values)));
+    return sim::run_mission(model, options);
+  };
+  runs.resume = [parameters, keys, options](const std::vector<double>& values,
+                                            const sim::RunResult& base, std::size_t phase) {
+    const sim::FlightModel model(parameters->apply(mission_key_values(keys, values)));
+    return sim::resume_mission(model, base, phase, options);
+  };
+  return runs;
+}
+
 }  // namespace
 
 bool has_mission_problem(const ConfigNode& root) { return root.has("mission"); }
@@ -664,36 +682,16 @@ std::shared_ptr<MissionProblem> load_mission_problem(const ConfigNode& root,
   for (const trajopt::PathConstraint& c : p->nlp.path) {
     run_options.grid_columns->push_back(sim::column_index(c.column));
   }
-  MissionParameters* parameters = p->parameters.get();
-  const std::vector<MissionKeyVariable> vars_keys = p->keys;
-  p->nlp.simulate = [parameters, run_options, vars_keys](const std::vector<double>& values) {
-    const sim::FlightModel model(parameters->apply(mission_key_values(vars_keys, values)));
-    return sim::run_mission(model, run_options);
-  };
-  p->nlp.resume = [parameters, run_options, vars_keys](const std::vector<double>& values,
-                                                       const sim::RunResult& base,
-                                                       std::size_t phase) {
-    const sim::FlightModel model(parameters->apply(mission_key_values(vars_keys, values)));
-    return sim::resume_mission(model, base, phase, run_options);
-  };
+  const trajopt::MissionRuns runs = mission_runs(p->parameters, p->keys, run_options);
+  p->nlp.simulate = runs.simulate;
+  p->nlp.resume = runs.resume;
   p->nlp.first_phase = first_phases(*p);
   // Another thread's simulation: its own handles on its own copy of the tree, sharing only
   // the read-only models (the US76 grid is built once, under call_once).
-  p->nlp.make_simulation = [p = p.get(), run_options]() -> trajopt::MissionRuns {
-    auto own = std::make_shared<MissionParameters>(p->mission_tree, key_paths(p->keys),
-                                                   p->problem_file.string(), p->shared);
-    const std::vector<MissionKeyVariable> keys = p->keys;
-    trajopt::MissionRuns runs;
-    runs.simulate = [own, run_options, keys](const std::vector<double>& values) {
-      const sim::FlightModel model(own->apply(mission_key_values(keys, values)));
-      return sim::run_mission(model, run_options);
-    };
-    runs.resume = [own, run_options, keys](const std::vector<double>& values,
-                                           const sim::RunResult& base, std::size_t phase) {
-      const sim::FlightModel model(own->apply(mission_key_values(keys, values)));
-      return sim::resume_mission(model, base, phase, run_options);
-    };
-    return runs;
+  p->nlp.make_simulation = [p = p.get(), run_options]() {
+    return mission_runs(std::make_shared<MissionParameters>(p->mission_tree, key_paths(p->keys),
+                                                            p->problem_file.string(), p->shared),
+                        p->keys, run_options);
   };
   trajopt::validate(p->nlp);
   return p;

@@ -20,6 +20,16 @@ void finite_difference_gradient(const ScalarFunction& f, const VecX& x, double f
   finite_difference_gradient(f, x, f_x, lower, upper, grad, DifferenceScheme{});
 }
 
+double difference_step(double x_i, const DifferenceScheme& scheme) {
+  if (scheme.forward) {
+    static constexpr double k_sqrt_eps = 1.4901e-8;  // sqrt(DBL_EPSILON)
+    const double rel = scheme.relative_step > 0.0 ? scheme.relative_step : k_sqrt_eps;
+    return rel * std::max(1.0, std::abs(x_i));
+  }
+  return scheme.relative_step > 0.0 ? scheme.relative_step * std::max(1.0, std::abs(x_i))
+                                    : step_for(x_i);
+}
+
 namespace {
 
 /// How coordinate i is probed: the gradient and the Jacobian use the same rule, so that a
@@ -33,13 +43,7 @@ struct Probe {
 /// The step of coordinate i before the bounds are looked at.
 double base_step(Eigen::Index i, double x_i, const DifferenceScheme& scheme) {
   if (!scheme.steps.empty()) return std::abs(scheme.steps.at(static_cast<std::size_t>(i)));
-  if (scheme.forward) {
-    static constexpr double k_sqrt_eps = 1.4901e-8;  // sqrt(DBL_EPSILON)
-    const double rel = scheme.relative_step > 0.0 ? scheme.relative_step : k_sqrt_eps;
-    return rel * std::max(1.0, std::abs(x_i));
-  }
-  return scheme.relative_step > 0.0 ? scheme.relative_step * std::max(1.0, std::abs(x_i))
-                                    : step_for(x_i);
+  return difference_step(x_i, scheme);
 }
 
 Probe probe_for(Eigen::Index i, const VecX& x, const VecX& lower, const VecX& upper,
@@ -122,11 +126,6 @@ Value difference(const Function& f, VecX& xp, Eigen::Index i, const Value& f_x, 
 
 }  // namespace
 
-double difference_step(double x_i, const DifferenceScheme& scheme) {
-  DifferenceScheme relative = scheme;
-  relative.steps.clear();
-  return base_step(0, x_i, relative);
-}
 
 std::vector<VecX> difference_points(const VecX& x, const VecX& lower, const VecX& upper,
                                     const DifferenceScheme& scheme) {

@@ -37,7 +37,8 @@ struct DifferenceScheme {
   std::function<void(std::span<const VecX> points)> prefetch;
 };
 
-/// The step |h_i| that `scheme` uses for a variable at x_i, before the bounds choose its side.
+/// The step |h_i| of the relative rule (`relative_step`, or the eps default of the scheme)
+/// for a variable at x_i, before the bounds choose its side; `steps`, when set, replace it.
 double difference_step(double x_i, const DifferenceScheme& scheme);
 
 /// The points x + h_i e_i (and x + 2 h_i e_i, or x - h_i e_i) at which
