@@ -265,7 +265,7 @@ std::vector<double> sample_trajectory(FlightSystem& system, const DiscreteState&
 
 namespace {
 
-/// The flight variable a column is, for the columns that are one (k_none otherwise).
+/// The flight variable a column is, for the columns that are one (an invalid VarId otherwise).
 VarId direct_variable(const FlightVariables& v, std::string_view column) {
   const std::pair<std::string_view, VarId> direct[] = {
       {"altitude", v.altitude}, {"latitude", v.latitude},   {"longitude", v.longitude},
@@ -290,8 +290,9 @@ std::vector<double> sample_columns(FlightSystem& system, const DiscreteState& di
   bool evaluated = false;
   for (const std::size_t c : columns) {
     const std::string_view name = k_columns.at(c).name;
-    const VarId id = name == "q_alpha" ? v.qbar : direct_variable(v, name);
     if (name == "t") continue;
+    const bool q_alpha = name == "q_alpha";  // qbar times alpha_total, both flight variables
+    const VarId id = q_alpha ? v.qbar : direct_variable(v, name);
     if (id == VarId{}) return sample_trajectory(system, discrete, t, x);
     if (!evaluated) {
       system.evaluate(t, x);
@@ -299,7 +300,7 @@ std::vector<double> sample_columns(FlightSystem& system, const DiscreteState& di
       evaluated = true;
     }
     const Workspace& ws = system.workspace();
-    row[c] = name == "q_alpha" ? ws.scalar(v.qbar) * ws.scalar(v.alpha_total) : ws.scalar(id);
+    row[c] = q_alpha ? ws.scalar(v.qbar) * ws.scalar(v.alpha_total) : ws.scalar(id);
   }
   return row;
 }
