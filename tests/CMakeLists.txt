@@ -46,3 +46,11 @@ add_test(NAME Layers.TheCheckRejectsAnIncludeOfALayerAbove
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
 set_tests_properties(Layers.TheCheckRejectsAnIncludeOfALayerAbove PROPERTIES
                      PASS_REGULAR_EXPRESSION "includes simspace/sim/, but layer 'core'.*links 'core'")
+
+# The bad-input corpus: each case of tests/corpus/cases runs the program on an edited copy of
+# tests/corpus/base and checks its exit status and what its error names (tests/corpus/README.md).
+if(TARGET simspace)
+  add_test(NAME InputCorpus.EveryCaseExitsAsDocumentedAndNamesItsKey
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.sh $<TARGET_FILE:simspace>)
+  set_tests_properties(InputCorpus.EveryCaseExitsAsDocumentedAndNamesItsKey PROPERTIES TIMEOUT 900)
+endif()
