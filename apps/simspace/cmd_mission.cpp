@@ -60,6 +60,23 @@ class Progress {
   std::chrono::steady_clock::time_point last_{};
 };
 
+/// Says on stderr (also with -q) why a run did not complete; returns its exit status
+/// (docs/outputs.md, "Exit status").
+int report_status(const sim::RunResult& result) {
+  switch (result.status) {
+    case sim::RunStatus::completed:
+      return 0;
+    case sim::RunStatus::incomplete:
+      fmt::print(stderr, "simspace: mission not completed ({}): {}\n", sim::to_string(result.reason),
+                 result.message);
+      return k_exit_incomplete;
+    case sim::RunStatus::failed:
+      fmt::print(stderr, "simspace: error: the run failed: {}\n", result.message);
+      return 1;
+  }
+  return 1;
+}
+
 std::string fmt_or_dash(double v, const char* spec) {
   return std::isfinite(v) ? fmt::format(fmt::runtime(spec), v) : "-";
 }
@@ -95,25 +112,26 @@ void print_report(const sim::MissionConfig& m, const sim::RunResult& r,
   fmt::print("outputs: {}\n         {}\n", files.trajectory.string(), files.summary.string());
 }
 
+/// The output folder of a run: -o, or out/<mission file name>.
+std::filesystem::path output_dir(const MissionOptions& o) {
+  return o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(o.file).stem()
+                           : std::filesystem::path(o.out_dir);
+}
+
 int run(const MissionOptions& o) {
   const auto mission = load(o);
   const sim::FlightModel model(mission);
+  const std::filesystem::path dir = output_dir(o);
+  io::prepare_output_dir(dir, "-o");
   Progress progress(!o.quiet && isatty(fileno(stderr)) != 0);
   sim::RunOptions options;
   options.progress = [&](double t, std::size_t phase, const std::vector<double>& row) {
     progress.update(t, mission->phases.at(phase).name, row);
   };
   const sim::RunResult result = sim::run_mission(model, options);
-  const std::filesystem::path dir =
-      o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(o.file).stem()
-                        : std::filesystem::path(o.out_dir);
   const io::OutputFiles files = io::write_run_outputs(dir, *mission, result);
   if (!o.quiet) print_report(*mission, result, files);
-  if (result.reason == sim::StopReason::numerical) {
-    fmt::print(stderr, "simspace: error: the run failed: {}\n", result.message);
-    return 1;
-  }
-  return 0;
+  return report_status(result);
 }
 
 void add_common(CLI::App* cmd, MissionOptions& o) {
@@ -143,9 +161,14 @@ void register_mission_commands(CLI::App& app, int& exit_code) {
   });
 
   auto check_opts = std::make_shared<MissionOptions>();
-  CLI::App* check_cmd = app.add_subcommand("check", "Validate a mission file without flying it");
+  CLI::App* check_cmd = app.add_subcommand(
+      "check", "Validate a mission file, or a problem file and its mission, without flying it");
   add_common(check_cmd, *check_opts);
   check_cmd->callback([check_opts] {
+    if (is_problem_file(check_opts->file)) {
+      fmt::print("{}: ok ({})\n", check_opts->file, check_problem(check_opts->file));
+      return;
+    }
     const auto mission = load(*check_opts);
     const sim::FlightModel model(mission);
     (void)sim::describe_plan(model);  // builds and orders every phase's blocks

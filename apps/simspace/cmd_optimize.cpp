@@ -21,6 +21,7 @@
 #include "simspace/io/config_loader.hpp"
 #include "simspace/io/loader_support.hpp"
 #include "simspace/io/mission_problem.hpp"
+#include "simspace/io/run_outputs.hpp"
 #include "simspace/io/sizing_study.hpp"
 #include "simspace/trajopt/mission_nlp.hpp"
 
@@ -155,6 +156,7 @@ nlohmann::json solve_mission(const io::MissionProblem& mission, const OptimizeOp
   nlohmann::json j = io::write_mission_optimisation(mission, r, dir);
   if (!o.quiet) print_mission_result(r, j, dir);
   converged = r.converged;
+  if (!r.converged) fmt::print(stderr, "simspace: the optimisation did not converge: {}\n", r.message);
   return j;
 }
 
@@ -165,6 +167,7 @@ int optimize(const OptimizeOptions& o) {
       o.out_dir.empty() ? std::filesystem::path("out") / problem_file.stem()
                         : std::filesystem::path(o.out_dir);
   const std::shared_ptr<io::MissionProblem> mission = read_problem(root, problem_file, o.level);
+  io::prepare_output_dir(dir, "-o");
   int status = 0;
   std::ostream discard(nullptr);  // a stream without a buffer drops what it is given
   std::ostream& log = o.quiet ? discard : std::cout;
@@ -179,7 +182,11 @@ int optimize(const OptimizeOptions& o) {
     staging = io::write_sizing_study(study, sized, dir, log);
     write_json(dir / "summary.json", staging);
     print_staging(staging, o.quiet);
-    if (staging.value("status", std::string("optimal")) != "optimal") status = 1;
+    if (staging.value("status", std::string("optimal")) != "optimal") {
+      fmt::print(stderr, "simspace: the staging problem has no optimal solution: {}\n",
+                 staging.value("message", std::string()));
+      status = 1;
+    }
   }
   root.require_all_used();
   if (mission) {
@@ -189,11 +196,41 @@ int optimize(const OptimizeOptions& o) {
       write_json(dir / "summary.json", nlohmann::json{{"staging", staging}, {"trajectory", j}});
     }
     if (!converged) status = 1;
+    if (j["flight_status"] != "completed") {
+      fmt::print(stderr, "simspace: the optimum's flight does not complete its mission: {}\n",
+                 j["flight_message"].get<std::string>());
+      status = status == 0 ? k_exit_incomplete : status;
+    }
   }
   return status;
 }
 
 }  // namespace
+
+bool is_problem_file(const std::filesystem::path& file) {
+  const io::ConfigNode root = io::load_config(file);
+  return root.is_map() && (root.has("staging") || root.has("mission"));
+}
+
+std::string check_problem(const std::filesystem::path& file) {
+  const io::ConfigNode root = io::load_config(file);
+  const io::ConfigNode* staging = root.find("staging");
+  const bool has_mission = io::has_mission_problem(root);
+  // The level `simspace optimize` runs by default, unless the file holds only what level 1 runs.
+  const int level = has_mission || (staging != nullptr && staging->has("trajectory")) ? 2 : 1;
+  const std::shared_ptr<io::MissionProblem> mission = read_problem(root, file, level);
+  if (staging != nullptr) (void)io::read_sizing_study(*staging, level);
+  root.require_all_used();
+  std::string what = fmt::format("level {}", level);
+  if (staging != nullptr) what += ": a staging section";
+  if (mission) {
+    what += fmt::format("{} {} design variables, {} terminal and {} path constraints, mission {}",
+                        staging != nullptr ? ";" : ":", mission->nlp.variables.size(),
+                        mission->nlp.terminal.size(), mission->nlp.path.size(),
+                        mission->mission_file.string());
+  }
+  return what;
+}
 
 void register_optimize_command(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<OptimizeOptions>();

@@ -5,13 +5,19 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
+#include <string>
+
 namespace simspace::app {
+
+/// Exit status of a run that was flown but did not complete its mission (docs/outputs.md).
+inline constexpr int k_exit_incomplete = 3;
 
 /// `simspace env`: evaluates atmosphere and gravity models at a list of altitudes.
 void register_env_command(CLI::App& app);
 
-/// `simspace run`, `plan` and `check`: mission files. `exit_code` receives the status of a run
-/// (non-zero when it failed numerically).
+/// `simspace run`, `plan` and `check`: mission files (check also takes problem files).
+/// `exit_code` receives the status of a run: 0 completed, 3 not completed, 1 failed.
 void register_mission_commands(CLI::App& app, int& exit_code);
 
 /// `simspace export-dml VEHICLE -o DIR`: the vehicle's aerodynamic models and mass properties
@@ -20,5 +26,13 @@ void register_export_command(CLI::App& app);
 /// `simspace optimize`: levels 1 and 2 of the optimisation hierarchy. `exit_code` is 1 when the
 /// optimisation did not converge or a staging problem has no solution.
 void register_optimize_command(CLI::App& app, int& exit_code);
+
+/// Whether `file` is a problem file (a top-level `staging:` or `mission:` key) rather than a
+/// mission file. InputError when it cannot be read.
+bool is_problem_file(const std::filesystem::path& file);
+
+/// Reads and checks a problem file as `simspace optimize` would (its mission included) without
+/// solving it; returns what was checked, e.g. "level 2: 3 design variables, mission m.yaml".
+std::string check_problem(const std::filesystem::path& file);
 
 }  // namespace simspace::app

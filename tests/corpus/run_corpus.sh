@@ -16,7 +16,7 @@ failures=()
 
 # run_case FILE: prints nothing when the case passes, the reasons when it fails.
 run_case() {
-  local case_file="$1" name dir args="" expect_exit="" timeout_s=60 line key value
+  local case_file="$1" name dir args="" have_args="" expect_exit="" timeout_s=60 line key value
   local -a says=() absent=()
   name="$(basename "$case_file" .case)"
   dir="$work/$name"
@@ -27,7 +27,7 @@ run_case() {
     key="${line%%:*}"
     value="${line#*: }"
     case "$key" in
-      args) args="$value" ;;
+      args) args="${value#args:}"; have_args=1 ;;
       exit) expect_exit="$value" ;;
       says) says+=("$value") ;;
       absent) absent+=("$value") ;;
@@ -42,7 +42,7 @@ run_case() {
       *) echo "unknown line '$key' in $case_file"; return ;;
     esac
   done <"$case_file"
-  [[ -n "$args" && -n "$expect_exit" ]] || { echo "a case needs 'args' and 'exit'"; return; }
+  [[ -n "$have_args" && -n "$expect_exit" ]] || { echo "a case needs 'args' and 'exit'"; return; }
   local status
   (cd "$dir" && eval "timeout -s KILL $timeout_s \"$simspace\" $args" >stdout.txt 2>stderr.txt)
   status=$?

@@ -97,6 +97,29 @@ TEST(Integrate, EventExactlyZeroAtStartDoesNotRetrigger) {
   EXPECT_EQ(r.reason, IntegrateResult::Reason::reached_end);
 }
 
+TEST(Integrate, AnEventThatCountsLeavingItsRootFiresAtTheStartOfACallThatSinks) {
+  FallingBall ball;
+  auto stepper = make_stepper("rk4", {});
+  // A ball standing on the ground (and one a rounding below it) that starts to sink: the
+  // ground event fires at the call's start, not never.
+  for (const double h0_m : {0.0, -1e-12}) {
+    stepper->initialize(ball, 2.0, VecX{{h0_m, 0.0}});
+    Event on_ground = ground();
+    on_ground.counts_leaving_root = true;
+    const Event events[] = {on_ground};
+    const IntegrateResult r = integrate(ball, *stepper, events, IntegrateOptions{.t_end = 3.0});
+    EXPECT_EQ(r.reason, IntegrateResult::Reason::event) << h0_m;
+    EXPECT_EQ(r.t, 2.0) << h0_m;
+  }
+  // The same ball thrown up from the ground: it leaves the root on the before side.
+  stepper->initialize(ball, 2.0, VecX{{0.0, 30.0}});
+  Event on_ground = ground();
+  on_ground.counts_leaving_root = true;
+  const Event events[] = {on_ground};
+  const IntegrateResult up = integrate(ball, *stepper, events, IntegrateOptions{.t_end = 3.0});
+  EXPECT_EQ(up.reason, IntegrateResult::Reason::reached_end);
+}
+
 TEST(Integrate, RestartAfterEventGoesOn) {
   // Bounce: at impact reverse the speed and re-initialize; the next impact comes 2 v / g later.
   FallingBall ball;

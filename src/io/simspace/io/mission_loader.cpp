@@ -19,6 +19,7 @@
 #include "simspace/io/vehicle_loader.hpp"
 #include "simspace/ode/stepper.hpp"
 #include "simspace/sim/flight_model.hpp"
+#include "simspace/sim/sequence_check.hpp"
 
 namespace simspace::io {
 namespace {
@@ -318,6 +319,36 @@ void check_end_variables(const std::shared_ptr<sim::MissionConfig>& mission,
   }
 }
 
+/// Where a sequence fault's entry is written: the phase's (or phase_defaults') key, the list
+/// element or the end condition.
+const ConfigNode& fault_node(const ConfigNode& phase, const PhaseContext& ctx,
+                             const sim::SequenceFault& f) {
+  const bool is_end = f.key.rfind("end.", 0) == 0;
+  const ConfigNode* entry = phase_entry(phase, ctx, is_end ? "end" : f.key);
+  if (entry == nullptr) return phase;
+  if (is_end) {
+    const ConfigNode* kind = entry->find(std::string_view(f.key).substr(4));
+    return kind != nullptr ? *kind : *entry;
+  }
+  return entry->is_sequence() && f.item < entry->size() ? entry->element(f.item) : *entry;
+}
+
+/// Walks the phase sequence (sim::check_sequence) and throws one InputError naming every
+/// fault, each on its own line with its file, line and key, the first as the error's location.
+void check_phase_sequence(const sim::MissionConfig& mission, const ConfigNode& phases,
+                          const PhaseContext& ctx) {
+  const std::vector<sim::SequenceFault> faults = sim::check_sequence(mission);
+  if (faults.empty()) return;
+  std::string message = faults.front().message;
+  for (std::size_t k = 1; k < faults.size(); ++k) {
+    const sim::SequenceFault& f = faults[k];
+    message += fmt::format("\n{}: {}", to_string(fault_node(phases.element(f.phase), ctx, f).where()),
+                           f.message);
+  }
+  const sim::SequenceFault& first = faults.front();
+  throw InputError(fault_node(phases.element(first.phase), ctx, first).where(), message);
+}
+
 }  // namespace
 
 std::shared_ptr<sim::MissionConfig> load_mission(const std::filesystem::path& file,
@@ -372,6 +403,7 @@ MissionBuild build_mission_parts(const ConfigNode& root, SharedModels* shared) {
   }
   check_end_variables(m, phases);
   root.require_all_used();
+  check_phase_sequence(*m, phases, ctx);
   build.mission = std::move(m);
   return build;
 }

@@ -794,6 +794,9 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
                     : p.options.method;
   j["converged"] = r.converged;
   j["message"] = r.message;
+  // The optimum's own flight: an optimum whose mission does not complete is no answer.
+  j["flight_status"] = sim::to_string(optimum_run.status);
+  j["flight_message"] = optimum_run.message;
   j["runs"] = r.simulations;
   j["wall_time_s"] = r.wall_time_s;
   j["outer_iterations"] = r.nlp.outer;

@@ -119,8 +119,11 @@ nlohmann::json run_summary(const sim::MissionConfig& mission, const sim::RunResu
   nlohmann::json j;
   j["mission"] = mission.name;
   j["dof"] = mission.simulation.dof == sim::Dof::six ? 6 : 3;
-  j["status"] = result.reason == sim::StopReason::numerical ? "failed" : "ok";
+  j["status"] = sim::to_string(result.status);
   j["stop_reason"] = sim::to_string(result.reason);
+  j["stop_phase"] = result.stop_phase < mission.phases.size()
+                        ? nlohmann::json(mission.phases[result.stop_phase].name)
+                        : nlohmann::json(nullptr);
   j["message"] = result.message;
   j["final_time_s"] = result.final_time_s;
   nlohmann::json events = nlohmann::json::array();
@@ -167,10 +170,26 @@ nlohmann::json run_summary(const sim::MissionConfig& mission, const sim::RunResu
   return j;
 }
 
+void prepare_output_dir(const std::filesystem::path& dir, const std::string& option) {
+  const SourceLocation where{"<command line>", 0, option};
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(where, "cannot create the output folder " + dir.string() + ": " + ec.message());
+  if (!std::filesystem::is_directory(dir)) {
+    throw InputError(where, dir.string() + " is not a folder");
+  }
+  const std::filesystem::path probe = dir / ".simspace-write-test";
+  {
+    std::ofstream out(probe);
+    if (!out) throw InputError(where, "cannot write into the output folder " + dir.string());
+  }
+  std::filesystem::remove(probe, ec);
+}
+
 OutputFiles write_run_outputs(const std::filesystem::path& dir, const sim::MissionConfig& mission,
                               const sim::RunResult& result) {
   std::filesystem::create_directories(dir);
-  const bool failed = result.reason == sim::StopReason::numerical;
+  const bool failed = result.status == sim::RunStatus::failed;
   OutputFiles files{dir / (failed ? "trajectory.partial.csv" : "trajectory.csv"),
                     dir / "summary.json"};
   // A failed run must not leave an earlier complete trajectory beside its summary.

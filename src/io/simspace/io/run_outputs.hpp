@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <string>
 
 #include "simspace/sim/mission.hpp"
 #include "simspace/sim/run.hpp"
@@ -26,6 +27,11 @@ struct OutputFiles {
   std::filesystem::path trajectory;  ///< trajectory.csv, or trajectory.partial.csv after a failure
   std::filesystem::path summary;     ///< summary.json
 };
+
+/// Creates `dir` if needed and checks that files can be written into it, before anything is
+/// flown: InputError naming `option` (the command-line option that gave it, e.g. "-o") and the
+/// folder otherwise.
+void prepare_output_dir(const std::filesystem::path& dir, const std::string& option);
 
 /// Writes trajectory.csv and summary.json into `dir` (created if needed), each through a
 /// temporary file renamed at the end, so an interrupted write never leaves a file that looks

@@ -12,12 +12,8 @@
 namespace simspace::ode {
 namespace {
 
-/// True if g moved from g0 to g1 across zero in direction d. g0 == 0 never counts: an event
-/// sitting on its root at the start of a step (typically the one that ended the previous
-/// phase) does not re-trigger.
-bool crossed(Direction d, double g0, double g1) {
-  const bool rising = g0 < 0.0 && g1 >= 0.0;
-  const bool falling = g0 > 0.0 && g1 <= 0.0;
+/// Whether a move that is `rising` or `falling` counts for direction d.
+bool counts(Direction d, bool rising, bool falling) {
   switch (d) {
     case Direction::rising:
       return rising;
@@ -27,6 +23,19 @@ bool crossed(Direction d, double g0, double g1) {
       return rising || falling;
   }
   return false;
+}
+
+/// True if g moved from g0 to g1 across zero in direction d. g0 == 0 never counts: an event
+/// sitting on its root at the start of a step (typically the one that ended the previous
+/// phase) does not re-trigger.
+bool crossed(Direction d, double g0, double g1) {
+  return counts(d, g0 < 0.0 && g1 >= 0.0, g0 > 0.0 && g1 <= 0.0);
+}
+
+/// True if g, starting on its root or just past it (a rounding of zero), moved further to the
+/// after side of direction d in one step (Event::counts_leaving_root).
+bool left_root(Direction d, double g0, double g1) {
+  return counts(d, g0 >= 0.0 && g1 > g0, g0 <= 0.0 && g1 < g0);
 }
 
 /// Root of g in [a, b] where g(a) = ga is on the "before" side (nonzero) and g(b) = gb on the
@@ -155,6 +164,14 @@ IntegrateResult integrate(System& sys, Stepper& stepper, std::span<const Event> 
     double t_first = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < events.size(); ++i) {
       g_end[i] = events[i].g(tb, stepper.x());
+      if (events[i].counts_leaving_root && result.steps == 1 &&
+          left_root(events[i].dir, g_start[i], g_end[i])) {
+        if (ta < t_first) {
+          t_first = ta;
+          first = static_cast<int>(i);
+        }
+        continue;
+      }
       if (!crossed(events[i].dir, g_start[i], g_end[i])) continue;
       auto g_of_t = [&](double t) {
         stepper.interpolate(t, x_out);

@@ -28,6 +28,11 @@ struct Event {
   std::string name;                                  ///< for reports
   std::function<double(double t, const VecX& x)> g;  ///< witness function, any unit
   Direction dir = Direction::either;                 ///< crossings that count
+  /// A call that starts on the root (or just past it, a rounding of zero) and whose first step
+  /// moves further to the after side counts, at the call's start (a vehicle standing on the
+  /// ground that sinks). Off by default: an event sitting on
+  /// its root when a phase starts (the one that ended the previous phase) must not re-trigger.
+  bool counts_leaving_root = false;
 };
 
 /// Settings of one integrate() call.

@@ -136,8 +136,10 @@ PhaseEvents make_phase_events(FlightSystem& system, const PhaseConfig& phase,
     }
   }
   if (model.mission().simulation.stop_at_ground_impact) {
-    out.events.push_back(
-        {"ground_impact", variable_at(system, model.vars().altitude), ode::Direction::falling});
+    // Also a vehicle that starts on the ground (or a rounding below it) and sinks: thrust below
+    // weight at lift-off ends the run at once instead of flying underground.
+    out.events.push_back({"ground_impact", variable_at(system, model.vars().altitude),
+                          ode::Direction::falling, true});
     out.tags.push_back({EventKind::ground_impact, false, "ground_impact", -1});
   }
   return out;

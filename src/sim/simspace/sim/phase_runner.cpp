@@ -41,9 +41,25 @@ void apply_transitions(const vehicle::Vehicle& veh, const PhaseConfig& phase, do
                        "motor '" + name + "' is fed from the tank of stage '" +
                            veh.stage(veh.motor_tank(i)).name + "', already jettisoned");
     }
+    if (veh.motor(i).is_solid() && !std::isnan(ds.ignition_time_s(i))) {
+      throw InputError(phase_key(phase, "ignite"),
+                       "motor '" + name + "' is a solid motor already ignited: it cannot be relit");
+    }
     ds.ignite(i, t);
   }
 }
+
+namespace {
+
+/// A phase whose every end is a mission time at or before `t`: none of them can occur.
+bool ends_are_past(const PhaseConfig& phase, double t) {
+  return !phase.end.empty() &&
+         std::all_of(phase.end.begin(), phase.end.end(), [&](const EndCondition& c) {
+           return c.kind == EndCondition::Kind::mission_time && c.value <= t;
+         });
+}
+
+}  // namespace
 
 PhaseRunner::PhaseRunner(FlightSystem& system, DiscreteState& ds, Trajectory& trajectory,
                          const RunOptions& options)
@@ -107,7 +123,13 @@ PhaseOutcome PhaseRunner::fly(std::size_t p, double& t, VecX& x, const Mat3* sta
   out.start_attitude = attitude;
   try {
     record(t, x);  // the phase's first row, after its transitions
-    while (integrate_to_next_event(phase, *stepper, t, x, out)) {
+    if (ends_are_past(phase, t)) {
+      stop(out, StopReason::end_unreachable,
+           fmt::format("phase '{}' starts at t = {:.6f} s, after every end time it has: it "
+                       "cannot end", phase.name, t),
+           t, x, phase, EventKind::end_unreachable, "end_unreachable");
+    }
+    while (!out.stop && integrate_to_next_event(phase, *stepper, t, x, out)) {
     }
   } catch (const NumericalError& e) {
     out.stop = StopReason::numerical;

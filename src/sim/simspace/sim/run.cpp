@@ -24,6 +24,8 @@ std::string to_string(EventKind kind) {
       return "max_time";
     case EventKind::step_limit:
       return "step_limit";
+    case EventKind::end_unreachable:
+      return "end_unreachable";
   }
   return "unknown";
 }
@@ -36,13 +38,45 @@ std::string to_string(StopReason reason) {
       return "ground_impact";
     case StopReason::max_time:
       return "max_time";
+    case StopReason::end_unreachable:
+      return "end_unreachable";
     case StopReason::numerical:
       return "numerical";
   }
   return "unknown";
 }
 
+std::string to_string(RunStatus status) {
+  switch (status) {
+    case RunStatus::completed:
+      return "completed";
+    case RunStatus::incomplete:
+      return "incomplete";
+    case RunStatus::failed:
+      return "failed";
+  }
+  return "unknown";
+}
+
 namespace {
+
+/// The status of a run that stopped for `reason` in phase `phase` of `m`: a stop other than
+/// the last phase's own end completes the mission only when that phase has no end to reach.
+RunStatus status_of(const MissionConfig& m, StopReason reason, std::size_t phase) {
+  switch (reason) {
+    case StopReason::completed:
+      return RunStatus::completed;
+    case StopReason::numerical:
+      return RunStatus::failed;
+    case StopReason::ground_impact:
+    case StopReason::max_time:
+      return phase + 1 == m.phases.size() && m.phases[phase].end.empty() ? RunStatus::completed
+                                                                           : RunStatus::incomplete;
+    case StopReason::end_unreachable:
+      return RunStatus::incomplete;
+  }
+  return RunStatus::failed;
+}
 
 /// Flies phases `first` onwards from (t, x, ds) into `result`, keeping checkpoints if asked.
 void fly_phases(const FlightModel& model, const RunOptions& options, std::size_t first,
@@ -63,6 +97,8 @@ void fly_phases(const FlightModel& model, const RunOptions& options, std::size_t
     for (EventRecord& e : outcome.events) result.events.push_back(std::move(e));
     if (outcome.stop) {
       result.reason = *outcome.stop;
+      result.status = status_of(m, result.reason, p);
+      result.stop_phase = p;
       result.message = std::move(outcome.message);
       break;
     }

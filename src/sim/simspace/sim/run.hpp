@@ -17,10 +17,21 @@ namespace simspace::sim {
 
 /// Why a run stopped.
 enum class StopReason {
-  completed,      ///< the last phase ended on one of its end conditions
-  ground_impact,  ///< altitude fell through zero
-  max_time,       ///< simulation.max_time_s reached
-  numerical,      ///< a NaN or an integrator failure; see RunResult::message
+  completed,        ///< the last phase ended on one of its end conditions
+  ground_impact,    ///< altitude fell through zero
+  max_time,         ///< simulation.max_time_s reached
+  end_unreachable,  ///< a phase's only ends can no longer occur (a mission time already past)
+  numerical,        ///< a NaN or an integrator failure; see RunResult::message
+};
+
+/// What a run achieved, as the exit status of `simspace run` and summary.json's `status` say
+/// it (docs/outputs.md, "Outcomes").
+enum class RunStatus {
+  completed,   ///< the mission's last phase ended on one of its end conditions; a last phase
+               ///< without end conditions ends at ground impact or at simulation.max_time
+  incomplete,  ///< flown, but stopped before its last phase ended: ground impact, max_time, or
+               ///< an end that can no longer occur, in the phase RunResult::stop_phase
+  failed,      ///< a numerical failure (a non-finite value, the step limit, a model's range)
 };
 
 /// What kind of instant an event is.
@@ -30,6 +41,7 @@ enum class EventKind {
   ground_impact,  ///< the altitude fell through zero
   max_time,       ///< simulation.max_time_s reached
   step_limit,     ///< the integrator's step limit reached
+  end_unreachable,  ///< a phase started after every end time it has
 };
 
 /// The text of an event kind ("end_condition", "burnout", ...), as summary.json writes it.
@@ -63,6 +75,8 @@ struct PhaseCheckpoint {
 /// The outcome of a run.
 struct RunResult {
   StopReason reason = StopReason::completed;
+  RunStatus status = RunStatus::completed;
+  std::size_t stop_phase = 0;       ///< the phase the run ended in
   std::string message;              ///< human-readable reason
   Trajectory trajectory;            ///< output rows at the interval and at every event
   std::vector<EventRecord> events;  ///< phase ends, then the stop
@@ -106,6 +120,9 @@ RunResult resume_mission(const FlightModel& model, const RunResult& base, std::s
 
 /// The text of a stop reason ("completed", "ground_impact", ...).
 std::string to_string(StopReason reason);
+
+/// The text of a run status ("completed", "incomplete", "failed").
+std::string to_string(RunStatus status);
 
 /// Phases, their buckets and each phase's block order, variables needing initial values and
 /// loops, as `simspace plan` prints them.
