@@ -61,6 +61,11 @@ bool ends_are_past(const PhaseConfig& phase, double t) {
 
 }  // namespace
 
+std::string PhaseRunner::before_its_end(const PhaseConfig& phase) const {
+  if (phase.end.empty()) return "";
+  return fmt::format(", before its end (phases[{}].end)", phase_index_);
+}
+
 PhaseRunner::PhaseRunner(FlightSystem& system, DiscreteState& ds, Trajectory& trajectory,
                          const RunOptions& options)
     : system_(system),
@@ -125,8 +130,8 @@ PhaseOutcome PhaseRunner::fly(std::size_t p, double& t, VecX& x, const Mat3* sta
     record(t, x);  // the phase's first row, after its transitions
     if (ends_are_past(phase, t)) {
       stop(out, StopReason::end_unreachable,
-           fmt::format("phase '{}' starts at t = {:.6f} s, after every end time it has: it "
-                       "cannot end", phase.name, t),
+           fmt::format("phase '{}' starts at t = {:.6f} s, after every end time it has "
+                       "(phases[{}].end): it cannot end", phase.name, t, phase_index_),
            t, x, phase, EventKind::end_unreachable, "end_unreachable");
     }
     while (!out.stop && integrate_to_next_event(phase, *stepper, t, x, out)) {
@@ -153,7 +158,8 @@ bool PhaseRunner::integrate_to_next_event(const PhaseConfig& phase, ode::Stepper
   }
   if (!(t_stop > t)) {
     stop(out, StopReason::max_time,
-         fmt::format("maximum time {} s reached in phase '{}'", sim.max_time_s, phase.name), t, x,
+         fmt::format("maximum time {} s (simulation.max_time) reached in phase '{}'{}",
+                     sim.max_time_s, phase.name, before_its_end(phase)), t, x,
          phase, EventKind::max_time, "max_time");
     return false;
   }
@@ -193,7 +199,8 @@ bool PhaseRunner::integrate_to_next_event(const PhaseConfig& phase, ode::Stepper
   }
   if (happened.empty()) {
     stop(out, StopReason::max_time,
-         fmt::format("maximum time {} s reached in phase '{}'", t, phase.name), t, x, phase,
+         fmt::format("maximum time {} s (simulation.max_time) reached in phase '{}'{}", t,
+                     phase.name, before_its_end(phase)), t, x, phase,
          EventKind::max_time, "max_time");
     return false;
   }
@@ -213,7 +220,8 @@ bool PhaseRunner::handle_events(const PhaseConfig& phase, std::vector<EventTag> 
     record_event(out, phase, tag, t, x);
     if (tag.kind == EventKind::ground_impact) {
       out.stop = StopReason::ground_impact;
-      out.message = fmt::format("ground impact at t = {:.6f} s in phase '{}'", t, phase.name);
+      out.message = fmt::format("ground impact at t = {:.6f} s in phase '{}'{}", t, phase.name,
+                                before_its_end(phase));
       return false;
     }
     if (tag.ends_phase) {

@@ -52,6 +52,8 @@ class PhaseRunner {
             const PhaseConfig& phase, EventKind kind, const char* name);
   /// Records a row at (t, x); `grid`: a row of the output grid (RunOptions::grid_columns).
   void record(double t, const VecX& x, bool grid = false);
+  /// ", before its end (phases[i].end)" for a phase with end conditions, else "".
+  std::string before_its_end(const PhaseConfig& phase) const;
   void record_event(PhaseOutcome& out, const PhaseConfig& phase, const EventTag& tag, double t,
                     const VecX& x);
   /// Liquid motors ignited on an empty tank burn out at once.

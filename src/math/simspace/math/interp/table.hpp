@@ -90,25 +90,37 @@ class Table {
     return evaluate(x, hint.index.data(), N);
   }
   /// 1-D lookup.
-  double operator()(double x) const requires(N == 1) { return evaluate(Point{x}, nullptr, N); }
+  template <std::size_t M = N>
+    requires(M == 1)
+  double operator()(double x) const { return evaluate(Point{x}, nullptr, N); }
   /// 1-D lookup with a hint.
-  double operator()(double x, Hint<N>& hint) const requires(N == 1) {
+  template <std::size_t M = N>
+    requires(M == 1)
+  double operator()(double x, Hint<N>& hint) const {
     return evaluate(Point{x}, hint.index.data(), N);
   }
   /// 2-D lookup; x on axis 0, y on axis 1.
-  double operator()(double x, double y) const requires(N == 2) {
+  template <std::size_t M = N>
+    requires(M == 2)
+  double operator()(double x, double y) const {
     return evaluate(Point{x, y}, nullptr, N);
   }
   /// 2-D lookup with a hint.
-  double operator()(double x, double y, Hint<N>& hint) const requires(N == 2) {
+  template <std::size_t M = N>
+    requires(M == 2)
+  double operator()(double x, double y, Hint<N>& hint) const {
     return evaluate(Point{x, y}, hint.index.data(), N);
   }
   /// 3-D lookup; x, y, z on axes 0, 1, 2.
-  double operator()(double x, double y, double z) const requires(N == 3) {
+  template <std::size_t M = N>
+    requires(M == 3)
+  double operator()(double x, double y, double z) const {
     return evaluate(Point{x, y, z}, nullptr, N);
   }
   /// 3-D lookup with a hint.
-  double operator()(double x, double y, double z, Hint<N>& hint) const requires(N == 3) {
+  template <std::size_t M = N>
+    requires(M == 3)
+  double operator()(double x, double y, double z, Hint<N>& hint) const {
     return evaluate(Point{x, y, z}, hint.index.data(), N);
   }
 
@@ -118,9 +130,13 @@ class Table {
   /// outside a linearly extrapolated range. Throws InputError if axis >= N.
   double partial(const Point& x, std::size_t axis) const;
   /// 1-D derivative df/dx, e.g. a thrust rate from a thrust-versus-time table.
-  double derivative(double x) const requires(N == 1) { return evaluate(Point{x}, nullptr, 0); }
+  template <std::size_t M = N>
+    requires(M == 1)
+  double derivative(double x) const { return evaluate(Point{x}, nullptr, 0); }
   /// 1-D derivative with a hint.
-  double derivative(double x, Hint<N>& hint) const requires(N == 1) {
+  template <std::size_t M = N>
+    requires(M == 1)
+  double derivative(double x, Hint<N>& hint) const {
     return evaluate(Point{x}, hint.index.data(), 0);
   }
 
