@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "simspace/io/config_loader.hpp"
 #include "simspace/io/dave_ml_export.hpp"
+#include "simspace/io/run_outputs.hpp"
 #include "simspace/io/vehicle_loader.hpp"
 
 namespace simspace::app {
@@ -33,6 +34,7 @@ void register_export_command(CLI::App& app) {
   cmd->callback([opts] {
     const io::ConfigNode root = io::load_config(opts->file);
     const io::VehicleModels models = io::read_vehicle(root.at("vehicle", "the vehicle section"));
+    io::prepare_output_dir(opts->dir, "-o");
     io::export_dave_ml(models, opts->dir);
     fmt::print("{}: wrote {}\n", opts->file,
                (std::filesystem::path(opts->dir) / "vehicle.yaml").string());
