@@ -2,8 +2,8 @@
 /// The input of the fuzz targets: a mission file's text, optionally preceded by a first line
 /// `#dir=<folder>` naming, relative to the source tree, the folder it is read from (so that its
 /// `include:` and CSV `file:` entries resolve, as for the example it was seeded from). Only
-/// folders of the source tree's examples/ and tests/corpus/base are accepted; any other first
-/// line is part of the YAML and the folder is tests/corpus/base.
+/// folders of the source tree's examples/ (short names of lower-case letters, digits, '_' and
+/// '/') are accepted; with any other first line the folder is tests/corpus/base.
 
 #include <cstddef>
 #include <cstdint>
@@ -26,7 +26,10 @@ inline FuzzInput split_input(const std::uint8_t* data, std::size_t size) {
   if (text.substr(0, k_prefix.size()) == k_prefix) {
     const std::size_t end = text.find('\n');
     const std::string_view name = text.substr(k_prefix.size(), end - k_prefix.size());
-    const bool allowed = name.substr(0, 9) == "examples/" && name.find("..") == std::string_view::npos;
+    const bool allowed = name.size() <= 64 && name.substr(0, 9) == "examples/" &&
+                         name.find("..") == std::string_view::npos &&
+                         name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_/") ==
+                             std::string_view::npos;
     if (allowed) dir = root / std::string(name);
     text = end == std::string_view::npos ? std::string_view() : text.substr(end + 1);
   }
