@@ -21,6 +21,7 @@
 #include "simspace/io/config_loader.hpp"
 #include "simspace/io/loader_support.hpp"
 #include "simspace/io/mission_problem.hpp"
+#include "simspace/io/run_outputs.hpp"
 #include "simspace/io/sizing_study.hpp"
 #include "simspace/trajopt/mission_nlp.hpp"
 
@@ -41,7 +42,7 @@ constexpr std::string_view k_mission_keys[] = {"mission",     "runs",        "de
 void write_json(const std::filesystem::path& file, const nlohmann::json& j) {
   std::filesystem::create_directories(file.parent_path());
   std::ofstream out(file);
-  out << j.dump(2) << "\n";
+  out << io::json_text(j) << "\n";
   if (!out) throw InputError("output", "cannot write " + file.string());
 }
 

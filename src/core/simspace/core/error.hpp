@@ -18,7 +18,8 @@ struct SourceLocation {
 std::string to_string(const SourceLocation& where);
 
 /// Bad input: a missing key, a value out of range, a table that is not monotonic, an unknown
-/// model name. `what()` reads "file:line: key: message".
+/// model name. `what()` reads "file:line: key: message". A key path longer than 400 bytes and a
+/// message longer than 4000 are cut (with "..."): no input makes a message unbounded.
 class InputError : public std::runtime_error {
  public:
   InputError(SourceLocation where, const std::string& message);
@@ -29,6 +30,9 @@ class InputError : public std::runtime_error {
   const std::string& message() const noexcept { return message_; }
 
  private:
+  /// The constructor proper, from a location and message already cut to their limits.
+  InputError(SourceLocation where, std::string message, int clipped);
+
   SourceLocation where_;
   std::string message_;
 };

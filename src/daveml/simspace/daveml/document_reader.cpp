@@ -5,13 +5,13 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <numbers>
 #include <pugixml.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "simspace/core/input_file.hpp"
 namespace simspace::daveml {
 namespace {
 
@@ -469,14 +469,10 @@ Document parse_document(std::string_view xml, const std::string& file_name) {
   return doc;
 }
 
-Document read_document(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    throw InputError(SourceLocation{file.string(), 0, ""}, "cannot open the DAVE-ML file");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_document(text.str(), file.string());
+Document read_document(const std::filesystem::path& file, const SourceLocation& named_at) {
+  const SourceLocation asked_from =
+      named_at.file.empty() ? SourceLocation{file.string(), 0, ""} : named_at;
+  return parse_document(read_input_file(file, asked_from), file.string());
 }
 
 }  // namespace simspace::daveml

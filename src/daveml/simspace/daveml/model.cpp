@@ -365,8 +365,8 @@ void Compiler::emit_function(const FunctionDef& f, std::uint32_t dst) {
 
 }  // namespace
 
-Model Model::load(const std::filesystem::path& file) {
-  return compile(read_document(file));
+Model Model::load(const std::filesystem::path& file, const SourceLocation& named_at) {
+  return compile(read_document(file, named_at));
 }
 
 Model Model::compile(Document document) {

@@ -47,8 +47,9 @@ class Model {
   /// an unknown varID, bpID or gtID, a variable both calculated and tabulated, a table whose
   /// size is not the product of its breakpoint counts, more than 3 table dimensions, an
   /// unsupported interpolationType, a MathML operator with the wrong number of operands, a
-  /// cycle of varIDs, and a check-case output outside its tolerance (naming the shot).
-  static Model load(const std::filesystem::path& file);
+  /// cycle of varIDs, and a check-case output outside its tolerance (naming the shot). A file
+  /// that cannot be read is reported at `named_at` when given (read_document).
+  static Model load(const std::filesystem::path& file, const SourceLocation& named_at = {});
   /// As load, from a document already read.
   static Model compile(Document document);
 

@@ -1,15 +1,17 @@
 #include "simspace/io/config_loader.hpp"
 
 #include <fmt/ranges.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <charconv>
-#include <fstream>
 #include <optional>
 #include <sstream>
 #include <system_error>
 #include <utility>
+
+#include "simspace/core/input_file.hpp"
+#include "simspace/core/text.hpp"
+#include "simspace/io/yaml_tree.hpp"
 
 namespace simspace::io {
 
@@ -17,109 +19,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// A value the user wrote, quoted, cut to its first characters and with control bytes
+/// escaped (core/text.hpp).
 std::string in_quotes(std::string_view text) {
-  return fmt::format("'{}'", text);
-}
-
-/// yaml-cpp marks are 0-based, -1 when unknown; ours are 1-based, 0 when unknown.
-int line_of(const YAML::Mark& mark) {
-  return mark.line >= 0 ? mark.line + 1 : 0;
-}
-
-std::string read_file(const fs::path& file, const SourceLocation& asked_from) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    throw InputError(asked_from, "cannot open file " + in_quotes(file.string()));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// ---- YAML to ConfigNode ---------------------------------------------------------------------
-
-/// Turns a parsed YAML tree into ConfigNodes with locations, rejecting duplicate map keys
-/// (yaml-cpp keeps both entries of a duplicated key; lookups would silently see the first).
-class TreeBuilder {
- public:
-  /// `keep_lines` is false for text from the command line, whose lines mean nothing to a user.
-  TreeBuilder(std::string file, bool keep_lines)
-      : file_(std::move(file)), keep_lines_(keep_lines) {}
-
-  ConfigNode build(const YAML::Node& node, const std::string& key, int line) const {
-    const SourceLocation where = at(line, key);
-    switch (node.Type()) {
-      case YAML::NodeType::Scalar:
-        return ConfigNode::make_scalar(node.Scalar(), where);
-      case YAML::NodeType::Sequence:
-        return build_sequence(node, where);
-      case YAML::NodeType::Map:
-        return build_map(node, where);
-      case YAML::NodeType::Null:
-      case YAML::NodeType::Undefined:
-        break;
-    }
-    return ConfigNode::make_null(where);
-  }
-
- private:
-  SourceLocation at(int line, std::string key) const {
-    return {file_, keep_lines_ ? line : 0, std::move(key)};
-  }
-
-  ConfigNode build_sequence(const YAML::Node& node, const SourceLocation& where) const {
-    ConfigNode out = ConfigNode::make_sequence(where);
-    std::size_t index = 0;
-    for (const YAML::Node& element : node) {
-      const std::string key = where.key + "[" + std::to_string(index++) + "]";
-      out.append(build(element, key, line_of(element.Mark())));
-    }
-    return out;
-  }
-
-  ConfigNode build_map(const YAML::Node& node, const SourceLocation& where) const {
-    ConfigNode out = ConfigNode::make_map(where);
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      const int line = line_of(it->first.Mark());
-      if (!it->first.IsScalar()) {
-        throw InputError(at(line, where.key), "map keys must be plain names");
-      }
-      const std::string& name = it->first.Scalar();
-      const std::string key = where.key.empty() ? name : where.key + "." + name;
-      if (const ConfigNode* first = out.find_mutable(name)) {
-        throw InputError(at(line, key), "duplicate key " + in_quotes(name) +
-                                            " (first defined on line " +
-                                            std::to_string(first->where().line) +
-                                            ", again on line " + std::to_string(line) + ")");
-      }
-      // A map entry is located at its key: a null or nested value has no useful mark of its own.
-      out.set(name, build(it->second, key, line));
-    }
-    return out;
-  }
-
-  std::string file_;
-  bool keep_lines_;
-};
-
-ConfigNode parse_yaml(std::string_view text, const std::string& file, bool keep_lines,
-                      const std::string& base_key) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(text));
-  } catch (const YAML::Exception& e) {
-    throw InputError(SourceLocation{file, keep_lines ? line_of(e.mark) : 0, base_key},
-                     "YAML syntax error: " + e.msg);
-  }
-  return TreeBuilder(file, keep_lines).build(root, base_key, line_of(root.Mark()));
+  return quoted_value(text);
 }
 
 // ---- Includes -------------------------------------------------------------------------------
 
-/// The chain of files being included, outermost first, to detect cycles.
+/// The chain of files being included, outermost first, to detect cycles, and the node budget
+/// that the files of one load share.
 struct IncludeChain {
   std::vector<fs::path> canonical;
   std::vector<std::string> shown;
+  NodeBudget budget;
 
   std::string describe(const std::string& closing) const {
     std::string out;
@@ -157,7 +70,13 @@ ConfigNode load_included(const ConfigNode& name, const fs::path& including, Incl
       chain.canonical.end()) {
     throw InputError(name.where(), "include cycle: " + chain.describe(file.string()));
   }
-  const std::string text = read_file(file, name.where());
+  if (chain.canonical.size() >= k_max_include_depth) {
+    throw InputError(name.where(), "includes nested more than " +
+                                       std::to_string(k_max_include_depth) +
+                                       " files deep (k_max_include_depth): " +
+                                       chain.describe(file.string()));
+  }
+  const std::string text = read_input_file(file, name.where());
   chain.canonical.push_back(canonical);
   chain.shown.push_back(file.string());
   ConfigNode tree = load_tree(text, file, chain);
@@ -167,7 +86,7 @@ ConfigNode load_included(const ConfigNode& name, const fs::path& including, Incl
 }
 
 ConfigNode load_tree(std::string_view text, const fs::path& file, IncludeChain& chain) {
-  ConfigNode root = parse_yaml(text, file.string(), true, "");
+  ConfigNode root = parse_yaml_tree(text, file.string(), true, "", chain.budget);
   if (root.is_null()) {
     root = ConfigNode::make_map(SourceLocation{file.string(), 0, ""});
   }
@@ -344,13 +263,28 @@ void parse_row(std::string_view line, const SourceLocation& where, std::vector<C
   }
 }
 
+/// Throws InputError at `where` for a line of a CSV file holding a NUL byte (a binary file,
+/// whose rows would otherwise be cut there) or text that is not UTF-8.
+void check_csv_text(std::string_view line, const SourceLocation& where) {
+  const std::size_t nul = line.find('\0');
+  if (nul != std::string_view::npos) {
+    throw InputError(where, "a NUL byte at column " + std::to_string(nul + 1) +
+                                ": the file is binary data, not CSV text");
+  }
+  const std::size_t bad = invalid_utf8_offset(line);
+  if (bad != std::string_view::npos) {
+    throw InputError(where, "text that is not UTF-8 at column " + std::to_string(bad + 1) +
+                                " (" + quoted_value(line) + ")");
+  }
+}
+
 }  // namespace
 
 // ---- Public API -----------------------------------------------------------------------------
 
 ConfigNode parse_config(std::string_view yaml_text, const fs::path& file_name,
                         std::span<const std::string> set_overrides) {
-  IncludeChain chain{{fs::weakly_canonical(file_name)}, {file_name.string()}};
+  IncludeChain chain{{fs::weakly_canonical(file_name)}, {file_name.string()}, NodeBudget{}};
   ConfigNode root = load_tree(yaml_text, file_name, chain);
   for (const std::string& assignment : set_overrides) {
     apply_override(root, assignment);
@@ -358,8 +292,11 @@ ConfigNode parse_config(std::string_view yaml_text, const fs::path& file_name,
   return root;
 }
 
-ConfigNode load_config(const fs::path& file, std::span<const std::string> set_overrides) {
-  const std::string text = read_file(file, SourceLocation{file.string(), 0, ""});
+ConfigNode load_config(const fs::path& file, std::span<const std::string> set_overrides,
+                       const SourceLocation& named_at) {
+  const std::string text = read_input_file(file, named_at.file.empty()
+                                                     ? SourceLocation{file.string(), 0, ""}
+                                                     : named_at);
   return parse_config(text, file, set_overrides);
 }
 
@@ -388,8 +325,15 @@ void apply_override(ConfigNode& root, std::string_view assignment) {
                      "expected key.path=value, got " + in_quotes(assignment));
   }
   const std::string path(trim(assignment.substr(0, eq)));
+  const std::size_t bad = invalid_utf8_offset(assignment);
+  if (bad != std::string_view::npos) {
+    throw InputError(SourceLocation{file, 0, printable(path)},
+                     "an override that is not UTF-8 (byte " + std::to_string(bad + 1) + " of " +
+                         in_quotes(assignment) + "): text must be UTF-8");
+  }
   ConfigNode& node = node_at_path(root, path, SourceLocation{file, 0, path});
-  node.merge(parse_yaml(assignment.substr(eq + 1), file, false, path));
+  NodeBudget budget;
+  node.merge(parse_yaml_tree(assignment.substr(eq + 1), file, false, path, budget));
 }
 
 CsvTable::CsvTable(std::string file, int header_line, std::vector<CsvColumn> columns,
@@ -433,16 +377,18 @@ CsvTable parse_csv(std::string_view text, const std::string& file_name) {
   std::vector<int> row_lines;
   int header_line = 0;
   int line_no = 0;
-  std::size_t pos = 0;
+  std::size_t pos = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;  // a UTF-8 byte-order mark
   while (pos < text.size()) {
     const std::size_t end = std::min(text.find('\n', pos), text.size());
-    const std::string_view line = trim(text.substr(pos, end - pos));
+    const std::string_view raw = text.substr(pos, end - pos);
     pos = end + 1;
     ++line_no;
+    const SourceLocation where{file_name, line_no, ""};
+    check_csv_text(raw, where);
+    const std::string_view line = trim(raw);
     if (line.empty() || line.front() == '#') {
       continue;
     }
-    const SourceLocation where{file_name, line_no, ""};
     if (header_line == 0) {
       columns = parse_header(line, where, factors);
       header_line = line_no;
@@ -458,8 +404,10 @@ CsvTable parse_csv(std::string_view text, const std::string& file_name) {
   return CsvTable(file_name, header_line, std::move(columns), std::move(row_lines));
 }
 
-CsvTable load_csv(const fs::path& file) {
-  return parse_csv(read_file(file, SourceLocation{file.string(), 0, ""}), file.string());
+CsvTable load_csv(const fs::path& file, const SourceLocation& named_at) {
+  const SourceLocation asked_from =
+      named_at.file.empty() ? SourceLocation{file.string(), 0, ""} : named_at;
+  return parse_csv(read_input_file(file, asked_from), file.string());
 }
 
 }  // namespace simspace::io

@@ -18,8 +18,12 @@
 #include "simspace/core/error.hpp"
 #include "simspace/io/config_node.hpp"
 #include "simspace/io/quantity.hpp"
+#include "simspace/io/yaml_tree.hpp"
 
 namespace simspace::io {
+
+/// The most files an include chain nests (a file, a file it includes, ...).
+inline constexpr std::size_t k_max_include_depth = 16;
 
 /// File name given to values that come from `--set` overrides.
 inline constexpr std::string_view k_command_line = "<command line>";
@@ -29,15 +33,22 @@ inline constexpr std::string_view k_command_line = "<command line>";
 /// - A top-level `include:` (one file name or a list) names files relative to the including
 ///   file; they are loaded recursively and merged first, in the order given. A file including
 ///   itself, directly or through others, is an error naming the chain.
-/// - Duplicate keys within one YAML map, YAML syntax errors, a top level that is not a map and
-///   unreadable files throw InputError with file and line.
+/// - Duplicate keys within one YAML map, YAML syntax errors, a top level that is not a map,
+///   a second document in a file, text that is not UTF-8 and files that cannot be read throw
+///   InputError with file and line (yaml_tree.hpp). Only regular files of at most
+///   k_max_input_file_bytes are read (core/input_file.hpp); includes nest at most
+///   k_max_include_depth files deep; one load converts at most k_max_config_nodes nodes, nested
+///   at most k_max_config_depth levels.
+/// - `named_at`, when given, is the key of another file that named this one (a problem file's
+///   `mission:`): a file that cannot be read is reported there.
 /// - A top-level `set:` map of key paths to values ({"phases[1].end.time": 12 s, ...}) is
 ///   applied after the file's own keys (and so after its includes), entry by entry, exactly
 ///   as `--set` overrides are: a file can restate an included mission with a few changes
 ///   (the optimised missions that `simspace optimize` writes are such files).
 /// The caller reads the tree and then calls `require_all_used()` on it.
 ConfigNode load_config(const std::filesystem::path& file,
-                       std::span<const std::string> set_overrides = {});
+                       std::span<const std::string> set_overrides = {},
+                       const SourceLocation& named_at = {});
 
 /// As `load_config`, from YAML text that is reported (and resolves its includes) as if it had
 /// been read from `file_name`.
@@ -100,8 +111,10 @@ class CsvTable {
 /// non-space character '#') is the header, one "name [unit]" per column (the unit is optional,
 /// see docs/units.md); each later such line is a row of plain numbers, converted to SI with the
 /// column's unit. A bad number, a ragged row, an unknown unit, a duplicate or empty column name,
-/// or a missing header throws InputError with file and line.
-CsvTable load_csv(const std::filesystem::path& file);
+/// a missing header, a NUL byte (a binary file) or text that is not UTF-8 throws InputError with
+/// file and line. A file that cannot be read (core/input_file.hpp: only regular files, at most
+/// k_max_input_file_bytes) is reported at `named_at`, the key that named it, when given.
+CsvTable load_csv(const std::filesystem::path& file, const SourceLocation& named_at = {});
 
 /// As `load_csv`, from text reported as coming from `file_name`.
 CsvTable parse_csv(std::string_view text, const std::string& file_name);

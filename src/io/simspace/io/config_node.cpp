@@ -7,12 +7,16 @@
 #include <system_error>
 #include <utility>
 
+#include "simspace/core/text.hpp"
+
 namespace simspace::io {
 
 namespace {
 
+/// A value the user wrote, quoted, cut to its first characters and with control bytes
+/// escaped (core/text.hpp).
 std::string in_quotes(std::string_view text) {
-  return fmt::format("'{}'", text);
+  return quoted_value(text);
 }
 
 std::string join(std::initializer_list<std::string_view> words) {
@@ -356,6 +360,17 @@ ConfigNode* ConfigNode::find_mutable(std::string_view key) {
 
 ConfigNode* ConfigNode::element_mutable(std::size_t index) {
   return kind_ == Kind::sequence && index < children_.size() ? &children_[index] : nullptr;
+}
+
+void ConfigNode::relocate(SourceLocation where) {
+  where_ = std::move(where);
+  for (std::size_t i = 0; i < children_.size(); ++i) {
+    ConfigNode& child = children_[i];
+    SourceLocation at = child.where_;
+    at.key = kind_ == Kind::map ? child_key(child.name_)
+                                : where_.key + "[" + std::to_string(i) + "]";
+    child.relocate(std::move(at));
+  }
 }
 
 void ConfigNode::merge(ConfigNode later) {

@@ -174,6 +174,10 @@ class ConfigNode {
   ConfigNode* find_mutable(std::string_view key);
   /// Mutable access to element `index`, or nullptr if out of range or this is not a sequence.
   ConfigNode* element_mutable(std::size_t index);
+  /// Places this node at `where`; the nodes below it keep their files and lines and take the
+  /// key paths that follow ("key.name" for map entries, "key[i]" for elements): for a subtree
+  /// copied to another place (a YAML alias).
+  void relocate(SourceLocation where);
   /// Lays a later definition over this one: two maps merge key by key (recursively, new keys
   /// appended in order), anything else is replaced by `later`, which brings its own location.
   /// This node keeps its name in its parent.

@@ -29,7 +29,8 @@ constexpr double k_mass_balance_rel = 1e-9;
 
 daveml::Model load_model(const ConfigNode& node) {
   if (!node.is_map()) fail_at(node, "expected a map {file: model.dml, inputs: ..., outputs: ...}");
-  return daveml::Model::load(node.at("file", "the DAVE-ML file").as_path());
+  const ConfigNode& file = node.at("file", "the DAVE-ML file");
+  return daveml::Model::load(file.as_path(), file.where());
 }
 
 /// The unit of a variable; an unknown one is an error at its variableDef.

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 
+#include "simspace/core/text.hpp"
+
 namespace simspace::io {
 namespace {
 
@@ -12,8 +14,10 @@ bool contains(std::initializer_list<std::string_view> list, std::string_view nam
   return std::find(list.begin(), list.end(), name) != list.end();
 }
 
+/// A value the user wrote, quoted, cut to its first characters and with control bytes
+/// escaped (core/text.hpp).
 std::string single_quoted(std::string_view text) {
-  return fmt::format("'{}'", text);
+  return quoted_value(text);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "simspace/core/constants.hpp"
+#include "simspace/core/text.hpp"
 #include "simspace/io/config_loader.hpp"
 #include "simspace/io/environment_loader.hpp"
 #include "simspace/io/guidance_loader.hpp"
@@ -70,9 +71,40 @@ sim::InitialStateConfig read_initial(const ConfigNode& node, const sim::LaunchCo
   return ic;
 }
 
+/// The node of `node` to report a fixed-step problem at: its `step` if it has one, else its
+/// `method`, else the integrator map itself.
+const ConfigNode& step_node(const ConfigNode& node) {
+  if (node.has("step")) return node.at("step");
+  if (node.has("method")) return node.at("method");
+  return node;
+}
+
+/// Throws InputError at the integrator `node` when its fixed step is below min_step or would
+/// take more than sim::k_max_steps_per_phase steps over `max_time_s`.
+void check_fixed_step(const ConfigNode& node, const sim::IntegratorConfig& c, double max_time_s) {
+  const double step_s = c.options.step_s;
+  if (step_s < c.options.min_step_s) {
+    fail_at(step_node(node),
+            fmt::format("the fixed step of {} ({} s) is below its min_step ({} s); fixed-step "
+                        "methods never shorten it, so a step this small is refused",
+                        c.method, step_s, c.options.min_step_s));
+  }
+  const double steps = std::ceil(max_time_s / step_s);
+  if (steps > static_cast<double>(sim::k_max_steps_per_phase)) {
+    fail_at(step_node(node),
+            fmt::format("a fixed step of {} s over simulation.max_time ({} s) takes {:.3g} "
+                        "steps, more than the limit of {} steps per phase "
+                        "(k_max_steps_per_phase); raise simulation.integrator.step or lower "
+                        "simulation.max_time",
+                        step_s, max_time_s, steps, sim::k_max_steps_per_phase));
+  }
+}
+
 /// Integrator settings: `base` with the keys of `node` laid over it; the method is checked
-/// against the integration bank and the options by building a stepper once.
-sim::IntegratorConfig read_integrator(const ConfigNode& node, sim::IntegratorConfig base) {
+/// against the integration bank and the options by building a stepper once, and a fixed step
+/// against `max_time_s` (check_fixed_step).
+sim::IntegratorConfig read_integrator(const ConfigNode& node, sim::IntegratorConfig base,
+                                      double max_time_s) {
   if (!node.is_map()) {
     fail_at(node, "expected {method, step, abs_tol, rel_tol, min_step, max_step}");
   }
@@ -80,8 +112,8 @@ sim::IntegratorConfig read_integrator(const ConfigNode& node, sim::IntegratorCon
     const std::vector<std::string_view> names = ode::stepper_names();
     base.method = method->as_string();
     if (std::find(names.begin(), names.end(), base.method) == names.end()) {
-      fail_at(*method, fmt::format("unknown integrator '{}'; expected one of: {}", base.method,
-                                   fmt::join(names, ", ")));
+      fail_at(*method, fmt::format("unknown integrator {}; expected one of: {}",
+                                   quoted_value(base.method), fmt::join(names, ", ")));
     }
   }
   ode::StepperOptions& o = base.options;
@@ -90,7 +122,9 @@ sim::IntegratorConfig read_integrator(const ConfigNode& node, sim::IntegratorCon
   o.rel_tol = read_non_negative_or(node, "rel_tol", Dim::dimensionless, o.rel_tol, false);
   o.min_step_s = read_non_negative_or(node, "min_step", Dim::time, o.min_step_s, false);
   o.max_step_s = read_non_negative_or(node, "max_step", Dim::time, o.max_step_s, false);
-  located(node, [&] { return ode::make_stepper(base.method, base.options); });
+  const bool adaptive =
+      located(node, [&] { return ode::make_stepper(base.method, base.options)->adaptive(); });
+  if (!adaptive) check_fixed_step(node, base, max_time_s);
   return base;
 }
 
@@ -100,20 +134,38 @@ struct SimulationSection {
   sim::IntegratorConfig integrator;
 };
 
+/// Throws InputError when the output grid of `c` over max_time has more than
+/// sim::k_max_output_rows rows; located at `simulation.output.interval`, else at `max_time`.
+void check_output_rows(const ConfigNode& node, const sim::SimulationConfig& c) {
+  if (c.output_interval_s == 0.0) return;  // events only
+  const double rows = c.max_time_s / c.output_interval_s;
+  if (!(rows > sim::k_max_output_rows)) return;
+  const ConfigNode* output = node.find("output");
+  const ConfigNode* at = output != nullptr && output->has("interval") ? &output->at("interval")
+                         : node.has("max_time")                       ? &node.at("max_time")
+                                                                      : &node;
+  fail_at(*at, fmt::format("simulation.output.interval ({} s) over simulation.max_time ({} s) "
+                           "gives {:.3g} output rows, more than the limit of {} rows "
+                           "(k_max_output_rows); raise the interval, lower max_time, or write "
+                           "interval: 0 for the events only",
+                           c.output_interval_s, c.max_time_s, rows, sim::k_max_output_rows));
+}
+
 SimulationSection read_simulation(const ConfigNode& node) {
   SimulationSection s;
   if (const ConfigNode* dof = node.find("dof")) {
     s.config.dof = dof->as_one_of({"3", "6"}) == "3" ? sim::Dof::three : sim::Dof::six;
   }
+  s.config.max_time_s =
+      read_non_negative_or(node, "max_time", Dim::time, s.config.max_time_s, false);
   if (const ConfigNode* integrator = node.find("integrator")) {
-    s.integrator = read_integrator(*integrator, s.integrator);
+    s.integrator = read_integrator(*integrator, s.integrator, s.config.max_time_s);
   }
   if (const ConfigNode* output = node.find("output")) {
     s.config.output_interval_s =
         read_non_negative_or(*output, "interval", Dim::time, s.config.output_interval_s);
   }
-  s.config.max_time_s =
-      read_non_negative_or(node, "max_time", Dim::time, s.config.max_time_s, false);
+  check_output_rows(node, s.config);
   s.config.event_time_tol_s =
       read_non_negative_or(node, "event_tolerance", Dim::time, s.config.event_time_tol_s, false);
   s.config.stop_at_ground_impact =
@@ -239,6 +291,22 @@ const ConfigNode* phase_entry(const ConfigNode& node, const PhaseContext& ctx,
   return ctx.defaults != nullptr ? ctx.defaults->find(key) : nullptr;
 }
 
+/// A phase's integrator: `simulation.integrator`, with `phase_defaults.integrator` and then
+/// the phase's own laid over it key by key.
+sim::IntegratorConfig read_phase_integrator(const ConfigNode& node, const PhaseContext& ctx) {
+  sim::IntegratorConfig integrator = ctx.simulation.integrator;
+  const double max_time_s = ctx.simulation.config.max_time_s;
+  if (ctx.defaults != nullptr) {
+    if (const ConfigNode* defaults = ctx.defaults->find("integrator")) {
+      integrator = read_integrator(*defaults, integrator, max_time_s);
+    }
+  }
+  if (const ConfigNode* own = node.find("integrator")) {
+    integrator = read_integrator(*own, integrator, max_time_s);
+  }
+  return integrator;
+}
+
 sim::PhaseConfig read_phase(const ConfigNode& node, const PhaseContext& ctx, bool last) {
   const vehicle::Vehicle& veh = *ctx.models.vehicle;
   sim::PhaseConfig phase;
@@ -278,15 +346,7 @@ sim::PhaseConfig read_phase(const ConfigNode& node, const PhaseContext& ctx, boo
     // run does not use it: the attitude is the guidance command.
     phase.control = read_control(*control);
   }
-  phase.integrator = ctx.simulation.integrator;
-  if (ctx.defaults != nullptr) {
-    if (const ConfigNode* integrator = ctx.defaults->find("integrator")) {
-      phase.integrator = read_integrator(*integrator, phase.integrator);
-    }
-  }
-  if (const ConfigNode* integrator = node.find("integrator")) {
-    phase.integrator = read_integrator(*integrator, phase.integrator);
-  }
+  phase.integrator = read_phase_integrator(node, ctx);
   const ConfigNode* jet = phase_entry(node, ctx, "jet_damping");
   phase.jet_damping = jet != nullptr ? jet->as_bool() : true;
   if (const ConfigNode* end = node.find("end")) {

@@ -468,10 +468,33 @@ void read_difference_step(const ConfigNode* node, trajopt::MissionNlpOptions& o)
   }
 }
 
+/// Runs `check` (which throws InputError keyed by a name only) and reports its error at
+/// `node`, the key the checked name was written at.
+template <typename Check>
+void check_at(const ConfigNode& node, Check&& check) {
+  try {
+    std::forward<Check>(check)();
+  } catch (const InputError& e) {
+    throw InputError(node.where(), e.message());
+  }
+}
+
+/// The solver's `method` and `minimiser` names, checked where they are written (an unknown
+/// name would otherwise surface only when the solve starts, without a line).
+void read_solver_names(const ConfigNode& node, trajopt::MissionNlpOptions& o) {
+  if (const ConfigNode* method = node.find("method")) {
+    o.method = method->as_string();
+    check_at(*method, [&] { trajopt::check_method_name(o.method); });
+  }
+  if (const ConfigNode* minimiser = node.find("minimiser")) {
+    o.minimiser = minimiser->as_string();
+    check_at(*minimiser, [&] { trajopt::check_minimiser_name(o.minimiser); });
+  }
+}
+
 void read_solver(const ConfigNode* node, trajopt::MissionNlpOptions& o) {
   if (node == nullptr) return;
-  o.method = node->get_or("method", o.method.c_str());
-  o.minimiser = node->get_or("minimiser", o.minimiser.c_str());
+  read_solver_names(*node, o);
   o.multipliers.max_outer = node->get_or("max_outer", o.multipliers.max_outer);
   o.multipliers.initial_penalty = node->get_or("initial_penalty", o.multipliers.initial_penalty);
   o.multipliers.penalty_growth = node->get_or("penalty_growth", o.multipliers.penalty_growth);
@@ -624,8 +647,9 @@ std::shared_ptr<MissionProblem> load_mission_problem(const ConfigNode& root,
                                                      const fs::path& problem_file) {
   auto p = std::make_shared<MissionProblem>();
   p->problem_file = problem_file;
-  p->mission_file = root.at("mission", "the mission file to optimise").as_path();
-  p->mission_tree = load_config(p->mission_file);
+  const ConfigNode& mission_key = root.at("mission", "the mission file to optimise");
+  p->mission_file = mission_key.as_path();
+  p->mission_tree = load_config(p->mission_file, {}, mission_key.where());
 
   if (const ConfigNode* runs = root.find("runs")) {
     if (const ConfigNode* dof = runs->find("dof")) {
@@ -859,7 +883,7 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
                                                         r.nlp.inequality_multipliers.size());
   j["optimum_run"] = run_summary(optimum_model.mission(), optimum_run);
   std::ofstream out(dir / "summary.json");
-  out << j.dump(2) << "\n";
+  out << json_text(j) << "\n";
   return j;
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "simspace/core/constants.hpp"
+#include "simspace/core/text.hpp"
 #include "simspace/core/units.hpp"
 
 namespace simspace::io {
@@ -128,8 +129,10 @@ const UnitSymbol* find_unit(std::string_view symbol) {
   return nullptr;
 }
 
+/// A value the user wrote, quoted, cut to its first characters and with control bytes
+/// escaped (core/text.hpp).
 std::string in_quotes(std::string_view text) {
-  return fmt::format("'{}'", text);
+  return quoted_value(text);
 }
 
 bool is_space(char c) {

@@ -10,6 +10,7 @@
 #include <limits>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
 #include "simspace/core/error.hpp"
@@ -76,20 +77,33 @@ nlohmann::json maximum(const sim::Trajectory& tr, const char* name, bool absolut
           {"phase", tr.phase_names.at(tr.phase_of_row[at])}};
 }
 
+/// Writes `path` through a temporary file renamed into place: a reader never sees half a
+/// file, and a write that fails (a full disk, an exception of `write`) removes the temporary
+/// file before the error goes on, so that nothing that looks like an output is left behind.
 void write_atomically(const std::filesystem::path& path,
                       const std::function<void(std::ostream&)>& write) {
   const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw InputError(SourceLocation{path.string(), 0, ""}, "cannot write the file");
-    write(out);
-    out.flush();
-    if (!out) throw InputError(SourceLocation{path.string(), 0, ""}, "error while writing");
+  try {
+    {
+      std::ofstream out(tmp);
+      if (!out) throw InputError(SourceLocation{path.string(), 0, ""}, "cannot write the file");
+      write(out);
+      out.flush();
+      if (!out) throw InputError(SourceLocation{path.string(), 0, ""}, "error while writing");
+    }
+    std::filesystem::rename(tmp, path);
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw;
   }
-  std::filesystem::rename(tmp, path);
 }
 
 }  // namespace
+
+std::string json_text(const nlohmann::json& j) {
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+}
 
 void write_trajectory_csv(const sim::Trajectory& trajectory, std::ostream& out) {
   const auto cols = sim::trajectory_columns();
@@ -178,7 +192,7 @@ OutputFiles write_run_outputs(const std::filesystem::path& dir, const sim::Missi
   write_atomically(files.trajectory,
                    [&](std::ostream& out) { write_trajectory_csv(result.trajectory, out); });
   write_atomically(files.summary,
-                   [&](std::ostream& out) { out << run_summary(mission, result).dump(2) << "\n"; });
+                   [&](std::ostream& out) { out << json_text(run_summary(mission, result)) << "\n"; });
   return files;
 }
 

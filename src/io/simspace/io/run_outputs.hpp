@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <string>
 
 #include "simspace/sim/mission.hpp"
 #include "simspace/sim/run.hpp"
@@ -21,6 +22,10 @@ void write_trajectory_csv(const sim::Trajectory& trajectory, std::ostream& out);
 /// "unit" fields name them).
 nlohmann::json run_summary(const sim::MissionConfig& mission, const sim::RunResult& result);
 
+/// The text of `j` as the outputs write it: indented by 2, and never failing (a string that is
+/// not UTF-8, which the loaders refuse, would be written with U+FFFD in place of bad bytes).
+std::string json_text(const nlohmann::json& j);
+
 /// Files written by write_run_outputs.
 struct OutputFiles {
   std::filesystem::path trajectory;  ///< trajectory.csv, or trajectory.partial.csv after a failure
@@ -29,7 +34,7 @@ struct OutputFiles {
 
 /// Writes trajectory.csv and summary.json into `dir` (created if needed), each through a
 /// temporary file renamed at the end, so an interrupted write never leaves a file that looks
-/// complete. A run that failed numerically writes trajectory.partial.csv instead, and its
+/// complete (a failed write removes its temporary file). A run that failed numerically writes trajectory.partial.csv instead, and its
 /// summary says "status": "failed".
 OutputFiles write_run_outputs(const std::filesystem::path& dir, const sim::MissionConfig& mission,
                               const sim::RunResult& result);

@@ -1,10 +1,13 @@
 #include "simspace/io/table_loader.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <array>
 #include <utility>
 
+#include "simspace/core/text.hpp"
 #include "simspace/io/config_loader.hpp"
 #include "simspace/io/loader_support.hpp"
 
@@ -94,6 +97,54 @@ vehicle::Coefficient make_coefficient(const ConfigNode& table, std::array<interp
   });
 }
 
+/// Runs `read` (which reads the CSV file named at `file`) and adds to an error located in
+/// that CSV file the key that named it: "... (the table file of vehicle.yaml:12: ...file)".
+template <typename F>
+auto with_origin(const ConfigNode& file, F&& read) -> decltype(read()) {
+  try {
+    return std::forward<F>(read)();
+  } catch (const InputError& e) {
+    if (e.where().file == file.where().file) throw;
+    throw InputError(e.where(), e.message() + " (the table file of " + to_string(file.where()) + ")");
+  }
+}
+
+/// Throws InputError at the `file:` key when the CSV table has a column that none of `specs`
+/// reads (it would be ignored without a word).
+void reject_unread_columns(const CsvTable& csv, std::span<const ColumnSpec> specs,
+                           const ConfigNode& file) {
+  for (const CsvColumn& column : csv.columns()) {
+    const auto read = [&](const ColumnSpec& spec) { return spec.name == column.name; };
+    if (std::none_of(specs.begin(), specs.end(), read)) {
+      std::vector<std::string_view> names;
+      for (const ColumnSpec& spec : specs) names.push_back(spec.name);
+      fail_at(file, fmt::format("the table file {} has a column {} that this table does not "
+                                "read (its columns: {}); remove it or fix its name",
+                                quoted_value(csv.file()), quoted_value(column.name), fmt::join(names, ", ")));
+    }
+  }
+}
+
+/// The columns `specs` of the CSV file named at `file` (a table's `file:` key).
+std::vector<Column> read_csv_columns(const ConfigNode& file, std::span<const ColumnSpec> specs) {
+  const CsvTable csv = load_csv(file.as_path(), file.where());
+  std::vector<Column> out;
+  for (const ColumnSpec& spec : specs) {
+    const std::span<const double> values = csv.values(spec.name, spec.dim);
+    Column c;
+    c.values_si.assign(values.begin(), values.end());
+    for (std::size_t row = 0; row < values.size(); ++row) {
+      c.where.push_back(SourceLocation{csv.file(), csv.line(row), std::string(spec.name)});
+    }
+    if (c.values_si.empty()) {
+      fail_at(file, "the table has no rows");
+    }
+    out.push_back(std::move(c));
+  }
+  reject_unread_columns(csv, specs, file);
+  return out;
+}
+
 }  // namespace
 
 Column read_quantity_list(const ConfigNode& node, const Dimension& dim) {
@@ -119,23 +170,10 @@ std::vector<Column> read_columns(const ConfigNode& node, std::span<const ColumnS
   if (!node.is_map()) {
     fail_at(node, "expected a table: a map of columns, or {file: table.csv}");
   }
-  std::vector<Column> out;
   if (const ConfigNode* file = node.find("file")) {
-    const CsvTable csv = load_csv(file->as_path());
-    for (const ColumnSpec& spec : specs) {
-      const std::span<const double> values = csv.values(spec.name, spec.dim);
-      Column c;
-      c.values_si.assign(values.begin(), values.end());
-      for (std::size_t row = 0; row < values.size(); ++row) {
-        c.where.push_back(SourceLocation{csv.file(), csv.line(row), std::string(spec.name)});
-      }
-      if (c.values_si.empty()) {
-        fail_at(*file, "the table has no rows");
-      }
-      out.push_back(std::move(c));
-    }
-    return out;
+    return with_origin(*file, [&] { return read_csv_columns(*file, specs); });
   }
+  std::vector<Column> out;
   for (const ColumnSpec& spec : specs) {
     const ConfigNode& column =
         node.at(spec.name, "a list of " + describe(spec.dim) + ", or a file: key");

@@ -127,6 +127,10 @@ std::pair<nlopt::result, std::string> run(nlopt::opt& o, std::vector<double>& x,
 
 }  // namespace
 
+void check_nlopt_algorithm(const std::string& algorithm, const std::string& key) {
+  (void)algorithm_by_name(algorithm, key);
+}
+
 NloptMinimiser::NloptMinimiser(const std::string& algorithm, UnconstrainedOptions options,
                                const std::string& key)
     : UnconstrainedMinimiser(options), algorithm_(algorithm) {

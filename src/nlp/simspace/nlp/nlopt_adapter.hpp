@@ -29,6 +29,10 @@ class NloptMinimiser final : public UnconstrainedMinimiser {
   std::string algorithm_;
 };
 
+/// Throws InputError (key `key`) unless `algorithm` is one of NLopt's algorithm names
+/// (LD_SLSQP, LN_COBYLA, ...): for checking a name when it is read, before any solve.
+void check_nlopt_algorithm(const std::string& algorithm, const std::string& key);
+
 /// Solves eq. 57 with one NLopt algorithm that handles constraints itself (LD_SLSQP,
 /// LN_COBYLA, LD_MMA for inequalities only). h(x) = 0 is passed as equality constraints and
 /// g(x) >= 0 as -g(x) <= 0, each with tolerance `constraint_tol`; gradients and Jacobians

@@ -103,9 +103,22 @@ struct PhaseConfig {
   bool jet_damping = true;        ///< 6-DOF: jet-damping force and moment (eq. 26)
 };
 
+/// The most integrator steps one phase may take, adaptive steps too (a run that reaches it
+/// stops with "step limit reached", StopReason::numerical). The mission loader refuses a fixed
+/// step that would need more than this over max_time. At a few microseconds a step (3-DOF) to
+/// tens (6-DOF), the limit is reached in seconds to minutes, never hours.
+inline constexpr long k_max_steps_per_phase = 10'000'000;
+
+/// The most rows of the output grid (max_time / output interval) a mission may ask for; the
+/// mission loader refuses more. A row holds every trajectory column: a million rows are about
+/// 0.6 GB in memory and 0.9 GB of CSV.
+inline constexpr double k_max_output_rows = 1'000'000.0;
+
 /// Run-wide settings.
 struct SimulationConfig {
   Dof dof = Dof::six;
+  /// The step limit of each phase (k_max_steps_per_phase; tests lower it).
+  long max_steps_per_phase = k_max_steps_per_phase;
   double max_time_s = 10000.0;     ///< the run stops here whatever the phase
   double output_interval_s = 1.0;  ///< CSV interval (plus every event instant); 0: events only
   double event_time_tol_s = 1e-6;  ///< event location tolerance

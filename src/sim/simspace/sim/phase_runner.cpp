@@ -135,8 +135,13 @@ bool PhaseRunner::integrate_to_next_event(const PhaseConfig& phase, ode::Stepper
          phase, EventKind::max_time, "max_time");
     return false;
   }
+  if (out.steps >= sim.max_steps_per_phase) {
+    stop_at_step_limit(out, phase, t, x);
+    return false;
+  }
   ode::IntegrateOptions opts;
   opts.t_end = t_stop;
+  opts.max_steps = sim.max_steps_per_phase - out.steps;
   opts.event_time_tol_s = sim.event_time_tol_s;
   opts.output_interval_s = sim.output_interval_s;
   opts.output_origin_s = 0.0;
@@ -154,9 +159,7 @@ bool PhaseRunner::integrate_to_next_event(const PhaseConfig& phase, ode::Stepper
   t = r.t;
   x = r.x;
   if (r.reason == ode::IntegrateResult::Reason::max_steps) {
-    stop(out, StopReason::numerical,
-         fmt::format("step limit reached at t = {} s in phase '{}'", t, phase.name), t, x, phase,
-         EventKind::step_limit, "step_limit");
+    stop_at_step_limit(out, phase, t, x);
     return false;
   }
   std::vector<EventTag> happened;
@@ -176,6 +179,17 @@ bool PhaseRunner::integrate_to_next_event(const PhaseConfig& phase, ode::Stepper
     return false;
   }
   return handle_events(phase, std::move(happened), t, x, out);
+}
+
+void PhaseRunner::stop_at_step_limit(PhaseOutcome& out, const PhaseConfig& phase, double t,
+                                     const VecX& x) {
+  const long limit = model_.mission().simulation.max_steps_per_phase;
+  stop(out, StopReason::numerical,
+       fmt::format("step limit reached at t = {} s in phase '{}': {} integrator steps, the most "
+                   "a phase may take (k_max_steps_per_phase); a larger step or looser "
+                   "tolerances (integrator: step, abs_tol, rel_tol, min_step) take fewer",
+                   t, phase.name, limit),
+       t, x, phase, EventKind::step_limit, "step_limit");
 }
 
 bool PhaseRunner::handle_events(const PhaseConfig& phase, std::vector<EventTag> happened,

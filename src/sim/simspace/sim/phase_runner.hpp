@@ -48,6 +48,8 @@ class PhaseRunner {
   /// Applies the events that happened at t (burnouts first) and records them.
   bool handle_events(const PhaseConfig& phase, std::vector<EventTag> happened, double t,
                      const VecX& x, PhaseOutcome& out);
+  /// Stops the run at the phase's step limit (SimulationConfig::max_steps_per_phase).
+  void stop_at_step_limit(PhaseOutcome& out, const PhaseConfig& phase, double t, const VecX& x);
   void stop(PhaseOutcome& out, StopReason reason, std::string message, double t, const VecX& x,
             const PhaseConfig& phase, EventKind kind, const char* name);
   /// Records a row at (t, x); `grid`: a row of the output grid (RunOptions::grid_columns).

@@ -18,6 +18,7 @@
 #include <utility>
 
 #include "simspace/core/error.hpp"
+#include "simspace/core/text.hpp"
 #include "simspace/nlp/finite_difference.hpp"
 #include "simspace/nlp/nlopt_adapter.hpp"
 #include "simspace/nlp/step_study.hpp"
@@ -454,6 +455,21 @@ double read_run_value(const sim::RunResult& run, const RunValue& value) {
   return row_at(run, value.at)[sim::column_index(value.column)];
 }
 
+void check_method_name(const std::string& method) {
+  const std::string prefix = "nlopt:";
+  if (method == "multipliers") return;
+  if (method.rfind(prefix, 0) == 0) {
+    nlp::check_nlopt_algorithm(method.substr(prefix.size()), "solver.method");
+    return;
+  }
+  throw InputError("solver.method", "unknown method " + quoted_value(method) +
+                                        ": expected multipliers or nlopt:<ALGORITHM>");
+}
+
+void check_minimiser_name(const std::string& minimiser) {
+  (void)nlp::make_minimiser(minimiser, {}, "solver.minimiser");
+}
+
 MissionEvaluation evaluate_mission(const MissionNlp& problem,
                                    const std::vector<double>& values_si) {
   validate(problem);
@@ -527,8 +543,8 @@ nlp::NlpResult run_solver(const nlp::NlpProblem& nlp, const VecX& x0,
     }
     return result;
   }
-  throw InputError("solver.method", "unknown method '" + options.method +
-                                        "': expected multipliers or nlopt:<ALGORITHM>");
+  check_method_name(options.method);  // throws: no other method is known
+  throw InputError("solver.method", "unknown method '" + options.method + "'");
 }
 
 /// The evaluation of one scaled x, offering it to the best point (see solve_mission_nlp).

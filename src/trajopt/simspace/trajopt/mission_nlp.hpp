@@ -204,6 +204,14 @@ double default_scale(const DesignVariable& variable);
 /// "problem.<field>".
 void validate(const MissionNlp& problem);
 
+/// Throws InputError (key "solver.method") unless `method` is "multipliers" or "nlopt:" and
+/// one of NLopt's algorithm names: for checking the name when a problem is read.
+void check_method_name(const std::string& method);
+
+/// Throws InputError (key "solver.minimiser") unless `minimiser` names an inner minimiser of
+/// nlp::make_minimiser (bfgs, nelder_mead, nlopt:<local algorithm>).
+void check_minimiser_name(const std::string& minimiser);
+
 /// Reads a run value; a phase_end whose phase never ended reads the last row. Throws
 /// InputError for an unknown column.
 double read_run_value(const sim::RunResult& run, const RunValue& value);
