@@ -128,6 +128,54 @@ TEST(MissionProblem, BadInputIsNamed) {
                "inner_tol_reduction");
 }
 
+/// The InputError of loading the problem file `file` (fails the test if it loads).
+InputError load_error(const fs::path& file) {
+  try {
+    load(file);
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error for " << file;
+  return InputError("", "none");
+}
+
+TEST(MissionProblem, UnknownSolverNamesAreNamedWhereTheyAreWritten) {
+  const std::string obj = "objective: {maximise: v_inertial, at: end}\n";
+  const struct {
+    std::string solver;
+    std::string key;
+    std::string says;
+  } cases[] = {
+      {"solver: {method: slsqp}\n", "solver.method", "unknown method 'slsqp'"},
+      {"solver: {method: 'nlopt:LD_SLSQPP'}\n", "solver.method", "LD_SLSQPP"},
+      {"solver: {method: multipliers, minimiser: bgfs}\n", "solver.minimiser", "bgfs"},
+      {"solver: {method: multipliers, minimiser: 'nlopt:GN_DIRECT'}\n", "solver.minimiser",
+       "local NLopt algorithm"},
+  };
+  for (const auto& c : cases) {
+    const fs::path file = write_problem("solver_names", k_variables + obj + c.solver);
+    const InputError e = load_error(file);
+    EXPECT_EQ(e.where().file, file.string()) << e.what();
+    EXPECT_EQ(e.where().line, 6) << e.what();  // mission, 3 lines of variables, objective
+    EXPECT_EQ(e.where().key, c.key) << e.what();
+    EXPECT_NE(e.message().find(c.says), std::string::npos) << e.what();
+  }
+}
+
+TEST(MissionProblem, AMissionFileThatCannotBeReadIsNamedAtTheMissionKey) {
+  const fs::path dir = fs::temp_directory_path() / "simspace_mission_problem_test";
+  fs::create_directories(dir / "a_folder.yaml");
+  for (const std::string mission : {"no_such_mission.yaml", "a_folder.yaml"}) {
+    const fs::path file = dir / "missing_mission.yaml";
+    std::ofstream(file) << "mission: " << mission << "\n" << k_variables;
+    const InputError e = load_error(file);
+    EXPECT_EQ(e.where().file, file.string()) << e.what();
+    EXPECT_EQ(e.where().line, 1) << e.what();
+    EXPECT_EQ(e.where().key, "mission") << e.what();
+    EXPECT_NE(e.message().find(mission), std::string::npos) << e.what();
+  }
+}
+
 // ---- A design variable driving several keys ------------------------------------------------
 
 /// A flat-earth mission steered by a pitch table (angles in deg), its dry mass in t, written

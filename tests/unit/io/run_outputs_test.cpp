@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "simspace/core/constants.hpp"
+#include "simspace/io/config_loader.hpp"
 #include "simspace/io/mission_loader.hpp"
 #include "simspace/sim/run.hpp"
 #include "simspace/sim/trajectory.hpp"
@@ -113,6 +115,61 @@ TEST(RunSummary, ListsEveryBurnoutWhetherOrNotItEndsAPhase) {
   for (const auto& e : j.at("events")) EXPECT_TRUE(e.contains("kind"));
   EXPECT_EQ(j.at("events").back().at("kind"), "end_condition");
   EXPECT_TRUE(j.at("events").back().at("ends_phase").get<bool>());
+}
+
+
+// ---- Writing never leaves a temporary file behind ------------------------------------------
+
+/// A short flight of a small mission, for the writers.
+struct ShortRun {
+  std::shared_ptr<sim::MissionConfig> mission;
+  sim::RunResult result;
+};
+
+ShortRun short_run() {
+  const std::string yaml = R"(name: short
+launch: {site: {latitude: 0 deg, longitude: 0 deg}}
+vehicle:
+  stages:
+    - name: s1
+      dry: {mass: 100 kg, inertia: {xx: 10, yy: 10, zz: 10}}
+simulation: {dof: 3, integrator: {method: rk4, step: 0.1 s}, max_time: 2 s}
+phases:
+  - {name: coast, guidance: vertical_rise, end: {time: 1 s}}
+)";
+  ShortRun r;
+  r.mission = build_mission(parse_config(yaml, "short.yaml"));
+  r.result = sim::run_mission(sim::FlightModel(r.mission));
+  return r;
+}
+
+std::filesystem::path scratch(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(RunOutputs, AFailedWriteRemovesItsTemporaryFile) {
+  const ShortRun r = short_run();
+  const std::filesystem::path dir = scratch("simspace_run_outputs_failed_write");
+  std::filesystem::create_directory(dir / "summary.json");  // the rename onto it fails
+  EXPECT_ANY_THROW(write_run_outputs(dir, *r.mission, r.result));
+  EXPECT_FALSE(std::filesystem::exists(dir / "summary.json.tmp"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "trajectory.csv.tmp"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RunOutputs, TextThatIsNotUtf8IsWrittenWithReplacementCharacters) {
+  ShortRun r = short_run();
+  r.mission->name = "bad \xff name";  // the loaders refuse this; a mission built in code may not
+  const std::filesystem::path dir = scratch("simspace_run_outputs_bad_utf8");
+  const OutputFiles files = write_run_outputs(dir, *r.mission, r.result);
+  EXPECT_TRUE(std::filesystem::exists(files.summary));
+  EXPECT_FALSE(std::filesystem::exists(dir / "summary.json.tmp"));
+  EXPECT_NE(json_text(run_summary(*r.mission, r.result)).find("bad \xef\xbf\xbd name"),
+            std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -188,5 +188,24 @@ TEST(FlightEvents, ANanMidFlightStopsTheRunNamingTheVariableAndTheBlock) {
   }
 }
 
+TEST(FlightEvents, APhaseThatReachesItsStepLimitStopsTheRunNamingTheLimit) {
+  // A coast of 10 s at 0.1 s needs 100 steps; a limit of 30 stops it at 3 s, with the count
+  // and the limit's name in the message, as a run-time stop of the numerical kind.
+  auto m = testing::free_space_mission(
+      testing::make_vehicle(100.0, 0.0, 0.0, 0.0, Vec3(10, 10, 10)), Dof::three);
+  m->simulation.max_steps_per_phase = 30;
+  PhaseConfig p = testing::phase("coast", "rk4", 0.1, testing::at_phase_time(10.0));
+  p.steering = std::make_shared<guidance::HoldAttitude>(guidance::HoldAttitude::at_phase_start());
+  m->phases.push_back(p);
+  const RunResult r = run_mission(FlightModel(m));
+  EXPECT_EQ(r.reason, StopReason::numerical);
+  EXPECT_EQ(r.steps, 30);
+  EXPECT_NEAR(r.final_time_s, 3.0, 1e-9);
+  EXPECT_NE(r.message.find("step limit reached"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("30 integrator steps"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("k_max_steps_per_phase"), std::string::npos) << r.message;
+  EXPECT_EQ(r.events.back().kind, EventKind::step_limit);
+}
+
 }  // namespace
 }  // namespace simspace::sim

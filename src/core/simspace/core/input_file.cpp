@@ -10,6 +10,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+std::string quoted_path(const fs::path& file) {
+  return quoted_value(file.string(), k_max_echoed_path_chars);
+}
+
 /// What kind of file `status` describes, for a message about a file that is not regular.
 std::string kind_of(const fs::file_status& status) {
   switch (status.type()) {
@@ -30,7 +34,7 @@ std::string kind_of(const fs::file_status& status) {
 
 /// Throws InputError at `asked_from` unless `file` is a regular file of a readable size.
 void check_regular_file(const fs::path& file, const SourceLocation& asked_from) {
-  const std::string shown = quoted_value(file.string());
+  const std::string shown = quoted_path(file);
   std::error_code ec;
   const fs::file_status status = fs::status(file, ec);
   if (ec || !fs::exists(status)) {
@@ -56,7 +60,7 @@ std::string read_input_file(const fs::path& file, const SourceLocation& asked_fr
   check_regular_file(file, asked_from);
   std::ifstream in(file, std::ios::binary);
   if (!in) {
-    throw InputError(asked_from, "cannot open file " + quoted_value(file.string()));
+    throw InputError(asked_from, "cannot open file " + quoted_path(file));
   }
   // Read in pieces and stop one piece past the limit: a file that grows while it is read (or a
   // special file that reports a size of 0) is still bounded.
@@ -67,10 +71,10 @@ std::string read_input_file(const fs::path& file, const SourceLocation& asked_fr
     text.append(piece.data(), static_cast<std::size_t>(in.gcount()));
   }
   if (in.bad()) {
-    throw InputError(asked_from, "cannot read file " + quoted_value(file.string()));
+    throw InputError(asked_from, "cannot read file " + quoted_path(file));
   }
   if (text.size() > k_max_input_file_bytes) {
-    throw InputError(asked_from, "cannot read " + quoted_value(file.string()) +
+    throw InputError(asked_from, "cannot read " + quoted_path(file) +
                                      ": it grew past the limit of " +
                                      std::to_string(k_max_input_file_bytes) +
                                      " bytes (64 MiB, k_max_input_file_bytes) while being read");

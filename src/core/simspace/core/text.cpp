@@ -82,9 +82,9 @@ std::string printable(std::string_view text, std::size_t max_chars) {
   return out;
 }
 
-std::string quoted_value(std::string_view text) {
+std::string quoted_value(std::string_view text, std::size_t max_chars) {
   std::string out(1, '\'');
-  out += printable(text);
+  out += printable(text, max_chars);
   out.push_back('\'');
   return out;
 }

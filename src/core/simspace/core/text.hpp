@@ -22,7 +22,10 @@ std::size_t invalid_utf8_offset(std::string_view text) noexcept;
 /// "... (N more bytes)".
 std::string printable(std::string_view text, std::size_t max_chars = k_max_echoed_chars);
 
-/// printable(text) in single quotes: how a message echoes a value the user wrote.
-std::string quoted_value(std::string_view text);
+/// printable(text, max_chars) in single quotes: how a message echoes a value the user wrote.
+std::string quoted_value(std::string_view text, std::size_t max_chars = k_max_echoed_chars);
+
+/// The most characters of a file path that a message shows (paths are echoed whole).
+inline constexpr std::size_t k_max_echoed_path_chars = 1024;
 
 }  // namespace simspace
