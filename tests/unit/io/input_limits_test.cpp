@@ -165,9 +165,7 @@ TEST_F(InputLimits, ACsvFileThatIsADeviceADirectoryOrMissingIsRefusedAtItsFileKe
 }
 
 TEST_F(InputLimits, AFileLargerThanTheLimitIsRefusedUnread) {
-  {
-    std::ofstream(dir_ / "huge.csv") << k_thrust;
-  }
+  { std::ofstream(dir_ / "huge.csv") << k_thrust; }
   fs::resize_file(dir_ / "huge.csv", k_max_input_file_bytes + 1);  // sparse: nothing written
   edit("thrust.csv", "huge.csv");
   const InputError e = error();
@@ -202,9 +200,13 @@ TEST_F(InputLimits, ASecondYamlDocumentIsRefusedAtItsStart) {
 }
 
 TEST_F(InputLimits, TextThatIsNotUtf8IsRefusedAtItsKey) {
-  edit("name: limits", "name: \"lim\xff" "its\"");
+  edit("name: limits",
+       "name: \"lim\xff"
+       "its\"");
   expect_at(error(), path("mission.yaml"), 1, "name", "not UTF-8");
-  edit("name: limits", "name: limits\nna\xfe" "me: x");
+  edit("name: limits",
+       "name: limits\nna\xfe"
+       "me: x");
   EXPECT_NE(error().message().find("a key that is not UTF-8"), std::string::npos);
   write("mission.yaml", k_mission);
   write("thrust.csv", "time [s], thr\xc3\x28ust [kN]\n0, 1\n2, 0\n");

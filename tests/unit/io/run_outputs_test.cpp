@@ -117,7 +117,6 @@ TEST(RunSummary, ListsEveryBurnoutWhetherOrNotItEndsAPhase) {
   EXPECT_TRUE(j.at("events").back().at("ends_phase").get<bool>());
 }
 
-
 // ---- Writing never leaves a temporary file behind ------------------------------------------
 
 /// A short flight of a small mission, for the writers.

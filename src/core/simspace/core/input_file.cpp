@@ -38,8 +38,8 @@ void check_regular_file(const fs::path& file, const SourceLocation& asked_from) 
   std::error_code ec;
   const fs::file_status status = fs::status(file, ec);
   if (ec || !fs::exists(status)) {
-    throw InputError(asked_from, "cannot open file " + shown + ": " +
-                                     (ec ? ec.message() : "no such file"));
+    throw InputError(asked_from,
+                     "cannot open file " + shown + ": " + (ec ? ec.message() : "no such file"));
   }
   if (!fs::is_regular_file(status)) {
     throw InputError(asked_from, "cannot read " + shown + ": it is " + kind_of(status) +

@@ -71,10 +71,9 @@ ConfigNode load_included(const ConfigNode& name, const fs::path& including, Incl
     throw InputError(name.where(), "include cycle: " + chain.describe(file.string()));
   }
   if (chain.canonical.size() >= k_max_include_depth) {
-    throw InputError(name.where(), "includes nested more than " +
-                                       std::to_string(k_max_include_depth) +
-                                       " files deep (k_max_include_depth): " +
-                                       chain.describe(file.string()));
+    throw InputError(name.where(),
+                     "includes nested more than " + std::to_string(k_max_include_depth) +
+                         " files deep (k_max_include_depth): " + chain.describe(file.string()));
   }
   const std::string text = read_input_file(file, name.where());
   chain.canonical.push_back(canonical);
@@ -273,8 +272,8 @@ void check_csv_text(std::string_view line, const SourceLocation& where) {
   }
   const std::size_t bad = invalid_utf8_offset(line);
   if (bad != std::string_view::npos) {
-    throw InputError(where, "text that is not UTF-8 at column " + std::to_string(bad + 1) +
-                                " (" + quoted_value(line) + ")");
+    throw InputError(where, "text that is not UTF-8 at column " + std::to_string(bad + 1) + " (" +
+                                quoted_value(line) + ")");
   }
 }
 
@@ -294,9 +293,8 @@ ConfigNode parse_config(std::string_view yaml_text, const fs::path& file_name,
 
 ConfigNode load_config(const fs::path& file, std::span<const std::string> set_overrides,
                        const SourceLocation& named_at) {
-  const std::string text = read_input_file(file, named_at.file.empty()
-                                                     ? SourceLocation{file.string(), 0, ""}
-                                                     : named_at);
+  const std::string text = read_input_file(
+      file, named_at.file.empty() ? SourceLocation{file.string(), 0, ""} : named_at);
   return parse_config(text, file, set_overrides);
 }
 

@@ -367,8 +367,8 @@ void ConfigNode::relocate(SourceLocation where) {
   for (std::size_t i = 0; i < children_.size(); ++i) {
     ConfigNode& child = children_[i];
     SourceLocation at = child.where_;
-    at.key = kind_ == Kind::map ? child_key(child.name_)
-                                : where_.key + "[" + std::to_string(i) + "]";
+    at.key =
+        kind_ == Kind::map ? child_key(child.name_) : where_.key + "[" + std::to_string(i) + "]";
     child.relocate(std::move(at));
   }
 }

@@ -191,8 +191,9 @@ OutputFiles write_run_outputs(const std::filesystem::path& dir, const sim::Missi
   if (failed) std::filesystem::remove(dir / "trajectory.csv");
   write_atomically(files.trajectory,
                    [&](std::ostream& out) { write_trajectory_csv(result.trajectory, out); });
-  write_atomically(files.summary,
-                   [&](std::ostream& out) { out << json_text(run_summary(mission, result)) << "\n"; });
+  write_atomically(files.summary, [&](std::ostream& out) {
+    out << json_text(run_summary(mission, result)) << "\n";
+  });
   return files;
 }
 

@@ -34,8 +34,8 @@ struct OutputFiles {
 
 /// Writes trajectory.csv and summary.json into `dir` (created if needed), each through a
 /// temporary file renamed at the end, so an interrupted write never leaves a file that looks
-/// complete (a failed write removes its temporary file). A run that failed numerically writes trajectory.partial.csv instead, and its
-/// summary says "status": "failed".
+/// complete (a failed write removes its temporary file). A run that failed numerically writes
+/// trajectory.partial.csv instead, and its summary says "status": "failed".
 OutputFiles write_run_outputs(const std::filesystem::path& dir, const sim::MissionConfig& mission,
                               const sim::RunResult& result);
 

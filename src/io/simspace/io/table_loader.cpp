@@ -105,7 +105,8 @@ auto with_origin(const ConfigNode& file, F&& read) -> decltype(read()) {
     return std::forward<F>(read)();
   } catch (const InputError& e) {
     if (e.where().file == file.where().file) throw;
-    throw InputError(e.where(), e.message() + " (the table file of " + to_string(file.where()) + ")");
+    throw InputError(e.where(),
+                     e.message() + " (the table file of " + to_string(file.where()) + ")");
   }
 }
 
@@ -120,7 +121,8 @@ void reject_unread_columns(const CsvTable& csv, std::span<const ColumnSpec> spec
       for (const ColumnSpec& spec : specs) names.push_back(spec.name);
       fail_at(file, fmt::format("the table file {} has a column {} that this table does not "
                                 "read (its columns: {}); remove it or fix its name",
-                                quoted_value(csv.file(), k_max_echoed_path_chars), quoted_value(column.name), fmt::join(names, ", ")));
+                                quoted_value(csv.file(), k_max_echoed_path_chars),
+                                quoted_value(column.name), fmt::join(names, ", ")));
     }
   }
 }

@@ -81,8 +81,8 @@ class TreeBuilder final : public YAML::EventHandler {
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
     guarded([&] { alias(mark, anchor); });
   }
-  void OnSequenceStart(const YAML::Mark& mark, const std::string& /*tag*/,
-                       YAML::anchor_t anchor, YAML::EmitterStyle::value /*style*/) override {
+  void OnSequenceStart(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value /*style*/) override {
     guarded([&] { open(mark, anchor, false); });
   }
   void OnSequenceEnd() override {
@@ -194,8 +194,7 @@ class TreeBuilder final : public YAML::EventHandler {
   void complete(Built built, YAML::anchor_t anchor);
   void charge(std::size_t nodes, const SourceLocation& where);
   void check_depth(std::size_t height, const SourceLocation& where) const;
-  static void check_text(const std::string& text, const SourceLocation& where,
-                         const char* what);
+  static void check_text(const std::string& text, const SourceLocation& where, const char* what);
 
   std::string file_;
   bool keep_lines_;
@@ -207,8 +206,7 @@ class TreeBuilder final : public YAML::EventHandler {
   std::optional<InputError> deferred_;
 };
 
-void TreeBuilder::take_key(const YAML::Mark& mark, const std::string& name,
-                           YAML::anchor_t anchor) {
+void TreeBuilder::take_key(const YAML::Mark& mark, const std::string& name, YAML::anchor_t anchor) {
   Frame& top = stack_.back();
   const int line = line_of(mark);
   const SourceLocation where = at(line, child_key(printable(name)));
@@ -266,17 +264,17 @@ void TreeBuilder::charge(std::size_t nodes, const SourceLocation& where) {
   budget_.used += nodes;
   if (budget_.used > k_max_config_nodes) {
     throw LimitReached(where, "more than " + std::to_string(k_max_config_nodes) +
-                                " YAML nodes (k_max_config_nodes) in this file, its includes "
-                                "and their expanded aliases: far more than any mission needs "
-                                "(an alias bomb?)");
+                                  " YAML nodes (k_max_config_nodes) in this file, its includes "
+                                  "and their expanded aliases: far more than any mission needs "
+                                  "(an alias bomb?)");
   }
 }
 
 void TreeBuilder::check_depth(std::size_t height, const SourceLocation& where) const {
   if (stack_.size() + height > k_max_config_depth) {
     throw LimitReached(where, "maps and sequences nested more than " +
-                                std::to_string(k_max_config_depth) +
-                                " levels deep (k_max_config_depth)");
+                                  std::to_string(k_max_config_depth) +
+                                  " levels deep (k_max_config_depth)");
   }
 }
 
@@ -302,9 +300,10 @@ class SecondDocument final : public YAML::EventHandler {
       : where_(std::move(where)), keep_lines_(keep_lines) {}
   void OnDocumentStart(const YAML::Mark& mark) override {
     where_.line = keep_lines_ ? line_of(mark) : 0;
-    throw InputError(where_, "a second YAML document starts here: a file holds one document "
-                             "(remove the '---' and merge the keys, or move them to an "
-                             "included file)");
+    throw InputError(where_,
+                     "a second YAML document starts here: a file holds one document "
+                     "(remove the '---' and merge the keys, or move them to an "
+                     "included file)");
   }
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
