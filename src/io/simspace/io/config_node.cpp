@@ -5,6 +5,7 @@
 #include <charconv>
 #include <optional>
 #include <system_error>
+#include <unordered_map>
 #include <utility>
 
 #include "simspace/core/text.hpp"
@@ -337,6 +338,18 @@ ConfigNode& ConfigNode::set(std::string key, ConfigNode value) {
   return children_.back();
 }
 
+ConfigNode& ConfigNode::append_entry(std::string key, ConfigNode value) {
+  if (kind_ == Kind::null) {
+    kind_ = Kind::map;
+  }
+  if (kind_ != Kind::map) {
+    fail("cannot set key " + in_quotes(key) + " in " + describe_value() + ": not a map");
+  }
+  value.name_ = std::move(key);
+  children_.push_back(std::move(value));
+  return children_.back();
+}
+
 bool ConfigNode::erase(std::string_view key) {
   const ConfigNode* child = find_mutable(key);
   if (child == nullptr) {
@@ -375,10 +388,17 @@ void ConfigNode::relocate(SourceLocation where) {
 
 void ConfigNode::merge(ConfigNode later) {
   if (kind_ == Kind::map && later.kind_ == Kind::map) {
+    // An index of this map's keys (positions, as children_ grows), so that merging two maps
+    // of many keys stays linear.
+    std::unordered_map<std::string, std::size_t> position;
+    position.reserve(children_.size());
+    for (std::size_t i = 0; i < children_.size(); ++i) position.emplace(children_[i].name_, i);
     for (ConfigNode& entry : later.children_) {
-      if (ConfigNode* mine = find_mutable(entry.name_)) {
-        mine->merge(std::move(entry));
+      const auto mine = position.find(entry.name_);
+      if (mine != position.end()) {
+        children_[mine->second].merge(std::move(entry));
       } else {
+        position.emplace(entry.name_, children_.size());
         children_.push_back(std::move(entry));
       }
     }

@@ -168,6 +168,10 @@ class ConfigNode {
   /// Sets `key` of a map (a null becomes an empty map first), replacing an existing value in
   /// place or appending a new entry; returns the stored value. `value` keeps its location.
   ConfigNode& set(std::string key, ConfigNode value);
+  /// Appends the entry `key` to a map (a null becomes an empty map first) without looking for
+  /// it: for a reader that has checked the key is new (a YAML map, whose keys it indexes), so
+  /// that a map of many keys is built in linear time. Returns the stored value.
+  ConfigNode& append_entry(std::string key, ConfigNode value);
   /// Removes `key` from a map; returns false if it was absent.
   bool erase(std::string_view key);
   /// Mutable access to the value of `key`, or nullptr if absent or this is not a map.
@@ -180,7 +184,7 @@ class ConfigNode {
   void relocate(SourceLocation where);
   /// Lays a later definition over this one: two maps merge key by key (recursively, new keys
   /// appended in order), anything else is replaced by `later`, which brings its own location.
-  /// This node keeps its name in its parent.
+  /// This node keeps its name in its parent. Linear in the sizes of the two maps.
   void merge(ConfigNode later);
 
  private:

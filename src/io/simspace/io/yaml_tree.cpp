@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -52,6 +53,9 @@ struct Frame {
   bool has_key = false;  ///< maps: a key is waiting for its value
   std::string key;       ///< that key
   int key_line = 0;      ///< and its line (where the entry is located)
+  /// Maps: the line of each key so far (duplicates are found in constant time, so that a map
+  /// of many keys is read in linear time).
+  std::unordered_map<std::string, int> key_lines;
 };
 
 /// Turns the events of one document into a ConfigNode tree (see the header).
@@ -212,9 +216,10 @@ void TreeBuilder::take_key(const YAML::Mark& mark, const std::string& name, YAML
   const SourceLocation where = at(line, child_key(printable(name)));
   charge(1, where);
   check_text(name, where, "a key");
-  if (const ConfigNode* first = top.node.find_mutable(name)) {
+  const auto [first, is_new] = top.key_lines.emplace(name, where.line);
+  if (!is_new) {
     throw InputError(where, "duplicate key " + quoted_value(name) + " (first defined on line " +
-                                std::to_string(first->where().line) + ", again on line " +
+                                std::to_string(first->second) + ", again on line " +
                                 std::to_string(line) + ")");
   }
   if (anchor != YAML::NullAnchor) anchors_[anchor] = Built{ConfigNode::make_scalar(name, where)};
@@ -255,7 +260,7 @@ void TreeBuilder::complete(Built built, YAML::anchor_t anchor) {
   if (top.node.is_sequence()) {
     top.node.append(std::move(built.node));
   } else {
-    top.node.set(top.key, std::move(built.node));
+    top.node.append_entry(std::move(top.key), std::move(built.node));
     top.has_key = false;
   }
 }
