@@ -42,7 +42,7 @@ constexpr std::string_view k_mission_keys[] = {"mission",     "runs",        "de
 void write_json(const std::filesystem::path& file, const nlohmann::json& j) {
   std::filesystem::create_directories(file.parent_path());
   std::ofstream out(file);
-  out << j.dump(2) << "\n";
+  out << io::json_text(j) << "\n";
   if (!out) throw InputError("output", "cannot write " + file.string());
 }
 
