@@ -119,7 +119,7 @@ TEST(MissionErrors, UnknownMotorType) {
 
 TEST(MissionErrors, NegativeMass) {
   const InputError e = error_of(with_line(11, "      propellant: {mass: -50 kg}"));
-  expect_at(e, 11, "vehicle.stages[0].propellant.mass", "expected a mass (kg) >= 0");
+  expect_at(e, 11, "vehicle.stages[0].propellant.mass", "expected a mass >= 0 kg, got '-50 kg'");
 }
 
 TEST(MissionErrors, NonMonotonicTable) {

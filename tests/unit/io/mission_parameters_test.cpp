@@ -40,11 +40,13 @@ sim::RunResult fly(std::shared_ptr<const sim::MissionConfig> mission) {
   return sim::run_mission(model);
 }
 
-/// The same tree with `key` set to `value_si`, built from scratch.
+/// The same tree with `key` set to `value_si` written in `si_unit` (rad for an angle: a plain
+/// number is not an angle), built from scratch.
 std::shared_ptr<sim::MissionConfig> built_with(ConfigNode tree, const std::string& key,
-                                               double value_si) {
+                                               double value_si, const char* si_unit) {
   node_at_path(tree, key, SourceLocation{"test", 0, key})
-      .merge(ConfigNode::make_scalar(fmt::format("{:.17g}", value_si), SourceLocation{}));
+      .merge(ConfigNode::make_scalar(fmt::format("{:.17g} {}", value_si, si_unit),
+                                     SourceLocation{}));
   return build_mission(tree);
 }
 
@@ -63,7 +65,7 @@ TEST(MissionParameters, APhaseKeyGivesTheFlightOfAMissionBuiltFromTheEditedTree)
   EXPECT_EQ(mission->vehicle, before->vehicle);
   EXPECT_NE(mission->phases[1].steering, before->phases[1].steering);
   EXPECT_EQ(mission->phases[2].steering, before->phases[2].steering);
-  expect_same_flight(fly(mission), fly(built_with(short_slv3(), key, 12.0 * k_deg)));
+  expect_same_flight(fly(mission), fly(built_with(short_slv3(), key, 12.0 * k_deg, "rad")));
   // The kick angle changed the flight (the test would pass trivially otherwise).
   EXPECT_NE(fly(mission).trajectory.rows.back(), fly(before).trajectory.rows.back());
 }
@@ -75,7 +77,7 @@ TEST(MissionParameters, AKeyOutsideThePhasesRebuildsTheMission) {
   const auto mission = params.apply(std::vector<double>{100.0 * k_deg});
   EXPECT_NE(mission->vehicle, before->vehicle);
   EXPECT_DOUBLE_EQ(mission->launch.azimuth_rad, 100.0 * k_deg);
-  expect_same_flight(fly(mission), fly(built_with(short_slv3(), key, 100.0 * k_deg)));
+  expect_same_flight(fly(mission), fly(built_with(short_slv3(), key, 100.0 * k_deg, "rad")));
 }
 
 TEST(MissionParameters, AnUnchangedValueCostsNoBuild) {
@@ -89,7 +91,7 @@ TEST(MissionParameters, ARejectedValueThrowsAndTheHandlesStayUsable) {
   MissionParameters params(short_slv3(), {key}, "problem.yaml");
   EXPECT_THROW(params.apply(std::vector<double>{std::nan("")}), InputError);
   const auto mission = params.apply(std::vector<double>{2.0 * k_deg});
-  expect_same_flight(fly(mission), fly(built_with(short_slv3(), key, 2.0 * k_deg)));
+  expect_same_flight(fly(mission), fly(built_with(short_slv3(), key, 2.0 * k_deg, "rad/s")));
 }
 
 TEST(MissionParameters, BadKeysAndCountsAreInputErrors) {

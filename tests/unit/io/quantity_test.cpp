@@ -114,12 +114,74 @@ INSTANTIATE_TEST_SUITE_P(
         ExampleCase{"  +2.5  m ", 2.5, Dim::length},
         ExampleCase{"-3 deg", -3.0 * k_pi / 180.0, Dim::angle}));
 
-TEST(Quantity, PlainNumbersAreSiForAnyDimension) {
+TEST(Quantity, PlainNumbersAreSiExceptForAngles) {
   const Quantity q = parse_quantity("0.5");
   EXPECT_FALSE(q.has_unit);
   EXPECT_EQ(q.dim, Dim::dimensionless);
-  EXPECT_EQ(parse_quantity("0.5", Dim::angle), 0.5);  // radians, not degrees
   EXPECT_EQ(parse_quantity("-1.5e3", Dim::force), -1500.0);
+  EXPECT_EQ(parse_quantity("2", Dim::frequency), 2.0);
+  EXPECT_EQ(parse_quantity("3", Dim::dimensionless / Dim::angle), 3.0);  // per rad
+  // 90 could be degrees or radians: an angle, an angular rate or acceleration needs a unit.
+  const SourceLocation where{"m.yaml", 7, "initial.attitude.pitch"};
+  try {
+    parse_quantity("90", Dim::angle, where);
+    ADD_FAILURE() << "a plain angle was accepted";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "m.yaml:7: initial.attitude.pitch: an angle needs a unit (deg or rad), got the "
+                 "plain number '90'");
+  }
+  EXPECT_THROW(parse_quantity("0.5", Dim::angular_rate), InputError);
+  EXPECT_THROW(parse_quantity("1", Dim::angular_acceleration), InputError);
+  // Zero is zero in every unit.
+  EXPECT_EQ(parse_quantity("0", Dim::angle), 0.0);
+  EXPECT_EQ(parse_quantity("-0.0", Dim::angular_rate), 0.0);
+  EXPECT_EQ(parse_quantity("0.5 rad", Dim::angle), 0.5);
+}
+
+TEST(Quantity, ValuesAreFiniteAfterTheirConversion) {
+  const SourceLocation where{"m.yaml", 3, "launch.site.altitude"};
+  try {
+    parse_quantity("1e308 km", Dim::length, where);
+    ADD_FAILURE() << "an infinite length was accepted";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "m.yaml:3: launch.site.altitude: '1e308 km' is not a finite number once "
+                 "converted to SI (m)");
+  }
+  EXPECT_THROW(parse_quantity("1e308 slug*ft^2", Dim::inertia), InputError);
+  EXPECT_THROW(parse_quantity("-1e308 MN"), InputError);  // without an expected dimension too
+  EXPECT_THROW(in_unit_si(1e306, parse_unit("km"), "1e306 km", where), InputError);
+  EXPECT_EQ(in_unit_si(2.0, parse_unit("km"), "2 km", where), 2000.0);
+}
+
+TEST(Quantity, EveryDimensionHasALargestMagnitude) {
+  EXPECT_EQ(largest_accepted_si(Dim::length), 1.0e10);
+  EXPECT_EQ(largest_accepted_si(Dim::mass), 1.0e9);
+  EXPECT_EQ(largest_accepted_si(Dim::angular_rate), 1.0e3);
+  EXPECT_EQ(largest_accepted_si(Dim::mass * Dim::time), 1.0e12);  // no name: the shared bound
+  EXPECT_EQ(parse_quantity("1e7 km", Dim::length), 1.0e10);        // at the bound: accepted
+  try {
+    parse_quantity("2e7 km", Dim::length, SourceLocation{"m.yaml", 4, "phases[0].end.altitude"});
+    ADD_FAILURE() << "2e10 m was accepted";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "m.yaml:4: phases[0].end.altitude: '2e7 km' is 2e+10 m: beyond the largest "
+                 "length accepted, 1e+10 m (1e+07 km) (docs/units.md)");
+  }
+  EXPECT_THROW(parse_quantity("1e300 deg/s", Dim::angular_rate), InputError);
+  EXPECT_THROW(parse_quantity("-1e13", Dim::dimensionless), InputError);
+}
+
+TEST(Quantity, ExactSiUnitsReadBackBitForBit) {
+  EXPECT_EQ(exact_si_unit("16 deg"), "rad");
+  EXPECT_EQ(exact_si_unit("3 deg/s"), "rad/s");
+  EXPECT_EQ(exact_si_unit("0.1 slug*ft^2"), "kg*m^2");
+  EXPECT_EQ(exact_si_unit("2 Hz"), "Hz");
+  EXPECT_EQ(exact_si_unit("280"), "");
+  const double value = 0.27925268031909273;
+  EXPECT_EQ(parse_quantity(exact_text(value, "rad"), Dim::angle), value);
+  EXPECT_EQ(exact_text(value, ""), "0.27925268031909273");
 }
 
 TEST(Quantity, AngleIsItsOwnDimension) {

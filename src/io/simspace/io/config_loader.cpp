@@ -340,7 +340,10 @@ void parse_row(std::string_view line, const SourceLocation& where, std::vector<C
       throw InputError(SourceLocation{where.file, where.line, columns[c].name},
                        "expected a number, got " + in_quotes(cells[c]));
     }
-    columns[c].values_si.push_back(*value * factors[c]);
+    const SourceLocation cell{where.file, where.line, columns[c].name};
+    const std::string written = fmt::format("{} {}", cells[c], columns[c].unit);
+    columns[c].values_si.push_back(
+        in_unit_si(*value, Unit{factors[c], columns[c].dim}, written, cell));
   }
 }
 
@@ -419,10 +422,22 @@ const CsvColumn& CsvTable::column(std::string_view name) const {
 
 std::span<const double> CsvTable::values(std::string_view name, const Dimension& expected) const {
   const CsvColumn& c = column(name);
+  const SourceLocation header{file_, header_line_, c.name};
   if (!c.unit.empty() && c.dim != expected) {
-    throw InputError(SourceLocation{file_, header_line_, c.name},
-                     "expected " + describe(expected) + ", got unit " + in_quotes(c.unit) + " (" +
-                         describe(c.dim) + ")");
+    throw InputError(header, "expected " + describe(expected) + ", got unit " + in_quotes(c.unit) +
+                                 " (" + describe(c.dim) + ")");
+  }
+  if (c.unit.empty() && needs_unit(expected)) {
+    throw InputError(header, fmt::format("the column '{}' holds {} and needs a unit in the header, "
+                                         "e.g. '{} [deg]'",
+                                         c.name, describe(expected), c.name));
+  }
+  // The magnitude bound of the dimension the reader expects (a column without a unit is SI).
+  const double factor = c.unit.empty() ? 1.0 : parse_unit(c.unit, header).factor_to_si;
+  for (std::size_t row = 0; row < c.values_si.size(); ++row) {
+    const double value_si = c.values_si[row];
+    checked_si(value_si, expected, fmt::format("{:g} {}", value_si / factor, c.unit),
+               SourceLocation{file_, row_lines_[row], c.name});
   }
   return c.values_si;
 }

@@ -176,7 +176,7 @@ std::shared_ptr<const vehicle::AeroModel> read_dave_ml_aero(const ConfigNode& en
   cfg.geometry.span_m = reference_value(model, d, "span", Dim::length, "m", cfg);
   cfg.geometry.chord_m = reference_value(model, d, "chord", Dim::length, "m", cfg);
   cfg.geometry.moment_reference_body_m =
-      read_vec3_or_zero(d, "moment_reference", k_xyz, Dim::length);
+      read_vec3_in_or_zero(d, "moment_reference", k_xyz, ranges::k_body_station);
   cfg.program = std::move(program);
   return located(entry, [&] { return std::make_shared<vehicle::DaveMlAero>(std::move(cfg)); });
 }
@@ -203,7 +203,7 @@ class MassModel {
       const std::string_view si = k == 0 ? "kg" : k < 4 ? "m" : "kg m^2";
       outputs_[k] = read_output(model_, outputs, k_keys[k], si, k < 7);
     }
-    reference_ = read_vec3_or_zero(node, "reference_point", k_xyz, Dim::length);
+    reference_ = read_vec3_in_or_zero(node, "reference_point", k_xyz, ranges::k_body_station);
     stack_ = node.get_or("stack", false);
   }
 

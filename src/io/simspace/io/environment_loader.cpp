@@ -26,12 +26,13 @@ math::Ellipsoid read_earth(const ConfigNode* node) {
   }
   const ConfigNode& p = params_or_empty(c);
   if (c.name == "sphere") {
-    const double radius_m = p.quantity_or("radius", Dim::length, constants::k_earth_mean_radius_m);
+    const double radius_m =
+        read_in_or(p, "radius", ranges::k_planet_radius, constants::k_earth_mean_radius_m);
     return located(p, [&] { return math::Ellipsoid::sphere(radius_m); });
   }
-  const double a_m = p.quantity("a", Dim::length);
-  const double f = p.has("inverse_f") ? 1.0 / p.quantity("inverse_f", Dim::dimensionless)
-                                      : p.quantity("f", Dim::dimensionless);
+  const double a_m = read_in(p, "a", ranges::k_planet_radius);
+  const double f = p.has("inverse_f") ? 1.0 / read_in(p, "inverse_f", ranges::k_inverse_flattening)
+                                      : read_in(p, "f", ranges::k_flattening);
   return located(p, [&] { return math::Ellipsoid::from_a_f(a_m, f); });
 }
 
@@ -60,7 +61,7 @@ GravityChoice read_gravity(const ConfigNode* node, const math::Geodetic& site,
     if (c.params == nullptr || !c.params->is_scalar()) {
       fail_at(*node, "expected {constant: <acceleration>}, e.g. {constant: 9.80665 m/s^2}");
     }
-    const double g_m_s2 = c.params->quantity(Dim::acceleration);
+    const double g_m_s2 = read_in(*c.params, ranges::k_constant_gravity);
     // Along -up of the launch site (the ellipsoid normal), in ECI at t = 0.
     const Mat3 c_ned_ecef = math::dcm_ned_from_ecef(site.lat_rad, site.lon_rad);
     const Vec3 down_ecef = c_ned_ecef.transpose() * Vec3::UnitZ();
@@ -73,21 +74,21 @@ GravityChoice read_gravity(const ConfigNode* node, const math::Geodetic& site,
   const ConfigNode& p = params_or_empty(c);
   if (c.name == "inverse_square") {
     if (p.has("surface_gravity")) {
-      const double g0 = p.quantity("surface_gravity", Dim::acceleration);
-      const double radius = p.quantity("radius", Dim::length);
+      const double g0 = read_in(p, "surface_gravity", ranges::k_gravity);
+      const double radius = read_in(p, "radius", ranges::k_planet_radius);
       out.mu_m3_s2 = g0 * radius * radius;
     } else {
-      out.mu_m3_s2 = p.quantity_or("mu", Dim::gravitational_parameter, wgs84::k_gm_m3_s2);
+      out.mu_m3_s2 = read_in_or(p, "mu", ranges::k_mu, wgs84::k_gm_m3_s2);
     }
     out.model =
         located(p, [&] { return std::make_shared<env::InverseSquareGravity>(out.mu_m3_s2); });
     return out;
   }
-  out.mu_m3_s2 = p.quantity_or("mu", Dim::gravitational_parameter, wgs84::k_gm_m3_s2);
-  const double radius_m = p.quantity_or("radius", Dim::length, wgs84::k_a_m);
-  const double j2 = p.quantity_or("j2", Dim::dimensionless, 0.0);
-  const double j3 = p.quantity_or("j3", Dim::dimensionless, 0.0);
-  const double j4 = p.quantity_or("j4", Dim::dimensionless, 0.0);
+  out.mu_m3_s2 = read_in_or(p, "mu", ranges::k_mu, wgs84::k_gm_m3_s2);
+  const double radius_m = read_in_or(p, "radius", ranges::k_planet_radius, wgs84::k_a_m);
+  const double j2 = read_in_or(p, "j2", ranges::k_zonal, 0.0);
+  const double j3 = read_in_or(p, "j3", ranges::k_zonal, 0.0);
+  const double j4 = read_in_or(p, "j4", ranges::k_zonal, 0.0);
   out.model = located(
       p, [&] { return std::make_shared<env::ZonalGravity>(out.mu_m3_s2, radius_m, j2, j3, j4); });
   return out;
@@ -119,16 +120,18 @@ std::shared_ptr<const env::Atmosphere> atmosphere_model(const ConfigNode* node,
   }
   const ConfigNode& p = params_or_empty(c);
   if (c.name == "exponential") {
-    const double rho0 = p.quantity("density", Dim::density);
-    const double scale_height = p.quantity("scale_height", Dim::length);
-    const double temperature = p.quantity_or("temperature", Dim::temperature, 288.15);
+    const double rho0 = read_in(p, "density", ranges::k_surface_density);
+    const double scale_height = read_in(p, "scale_height", ranges::k_scale_height);
+    const double temperature = read_in_or(p, "temperature", ranges::k_air_temperature, 288.15);
     return located(p, [&] {
       return std::make_shared<env::ExponentialAtmosphere>(rho0, scale_height, temperature);
     });
   }
   const std::array<ColumnSpec, 4> specs{
-      ColumnSpec{"altitude", Dim::length}, ColumnSpec{"temperature", Dim::temperature},
-      ColumnSpec{"pressure", Dim::pressure}, ColumnSpec{"density", Dim::density}};
+      ColumnSpec{"altitude", Dim::length, &ranges::k_altitude},
+      ColumnSpec{"temperature", Dim::temperature, &ranges::k_air_temperature},
+      ColumnSpec{"pressure", Dim::pressure, &ranges::k_air_pressure},
+      ColumnSpec{"density", Dim::density, &ranges::k_air_density}};
   std::vector<Column> cols = read_columns(p, specs);
   require_strictly_increasing(cols[0], "altitude");
   const interp::Method method = read_method(p, "method", interp::Method::linear);
@@ -151,19 +154,19 @@ std::shared_ptr<const env::Wind> read_wind(const ConfigNode* node) {
   }
   const ConfigNode& p = params_or_empty(c);
   if (c.name == "constant") {
-    const double speed = read_non_negative(p, "speed", Dim::speed);
-    const double from = p.quantity("from", Dim::angle);
+    const double speed = read_in(p, "speed", ranges::k_wind_speed);
+    const double from = read_in(p, "from", ranges::k_wind_direction);
     return located(p, [&] { return std::make_shared<env::ConstantWind>(speed, from); });
   }
   if (c.name == "shear") {
     const ConfigNode& low = p.at("low", "the lower end {altitude, speed, from}");
     const ConfigNode& high = p.at("high", "the upper end {altitude, speed, from}");
-    const double alt1 = low.quantity("altitude", Dim::length);
-    const double speed1 = read_non_negative(low, "speed", Dim::speed);
-    const double from1 = low.quantity("from", Dim::angle);
-    const double alt2 = high.quantity("altitude", Dim::length);
-    const double speed2 = read_non_negative(high, "speed", Dim::speed);
-    const double from2 = high.quantity("from", Dim::angle);
+    const double alt1 = read_in(low, "altitude", ranges::k_altitude);
+    const double speed1 = read_in(low, "speed", ranges::k_wind_speed);
+    const double from1 = read_in(low, "from", ranges::k_wind_direction);
+    const double alt2 = read_in(high, "altitude", ranges::k_altitude);
+    const double speed2 = read_in(high, "speed", ranges::k_wind_speed);
+    const double from2 = read_in(high, "from", ranges::k_wind_direction);
     if (!(alt2 > alt1)) {
       fail_at(high.at("altitude"), "the high altitude must be above the low one");
     }
@@ -171,16 +174,12 @@ std::shared_ptr<const env::Wind> read_wind(const ConfigNode* node) {
       return std::make_shared<env::LinearShearWind>(alt1, speed1, from1, alt2, speed2, from2);
     });
   }
-  const std::array<ColumnSpec, 3> specs{ColumnSpec{"altitude", Dim::length},
-                                        ColumnSpec{"speed", Dim::speed},
-                                        ColumnSpec{"from", Dim::angle}};
+  const std::array<ColumnSpec, 3> specs{
+      ColumnSpec{"altitude", Dim::length, &ranges::k_altitude},
+      ColumnSpec{"speed", Dim::speed, &ranges::k_wind_speed},
+      ColumnSpec{"from", Dim::angle, &ranges::k_wind_direction}};
   std::vector<Column> cols = read_columns(p, specs);
   require_strictly_increasing(cols[0], "altitude");
-  for (std::size_t i = 0; i < cols[1].values_si.size(); ++i) {
-    if (!(cols[1].values_si[i] >= 0.0)) {
-      throw InputError(cols[1].where[i], "a wind speed must be >= 0");
-    }
-  }
   const interp::Method method = read_method(p, "method", interp::Method::linear);
   return located(p, [&] {
     return std::make_shared<env::TableWind>(cols[0].values_si, cols[1].values_si, cols[2].values_si,
@@ -200,8 +199,9 @@ sim::EnvironmentConfig read_environment(const ConfigNode& node, const math::Geod
   sim::EnvironmentConfig env;
   env.shape = read_earth(node.find("earth"));
   env.rotation_rate_rad_s =
-      node.quantity_or("rotation_rate", Dim::angular_rate, wgs84::k_omega_rad_s);
-  env.rotation_angle_at_epoch_rad = node.quantity_or("rotation_angle_at_epoch", Dim::angle, 0.0);
+      read_in_or(node, "rotation_rate", ranges::k_rotation_rate, wgs84::k_omega_rad_s);
+  env.rotation_angle_at_epoch_rad =
+      read_in_or(node, "rotation_angle_at_epoch", ranges::k_rotation_angle, 0.0);
   const GravityChoice g =
       read_gravity(node.find("gravity"), launch_site, env.rotation_angle_at_epoch_rad);
   env.gravity = g.model;

@@ -13,8 +13,6 @@ namespace {
 using namespace guidance;
 
 constexpr double k_inf = std::numeric_limits<double>::infinity();
-constexpr Dimension k_kp_dim = Dim::moment / Dim::angle;              // N m / rad
-constexpr Dimension k_kd_dim = Dim::moment * Dim::time / Dim::angle;  // N m s / rad
 
 TimeOrigin read_time_origin(const ConfigNode& p) {
   const ConfigNode* node = p.find("time");
@@ -42,17 +40,19 @@ TableEnds read_ends(const ConfigNode& p) {
   return node->as_one_of({"hold", "error"}) == "hold" ? TableEnds::hold : TableEnds::error;
 }
 
-/// Three lists of angles (or rates) keyed like `keys`, each of `size` entries (missing: zeros),
-/// zipped into vectors in order of application (yaw, pitch, roll for the 3-2-1 sequence).
+/// Three lists of angles (or rates) keyed like `keys`, each of `size` entries (missing: zeros)
+/// inside `range`, zipped into vectors in order of application (yaw, pitch, roll for the 3-2-1
+/// sequence).
 std::vector<Vec3> read_triples(const ConfigNode& p, const std::array<std::string_view, 3>& keys,
-                               const Dimension& dim, std::size_t size) {
+                               const Range& range, std::size_t size) {
   std::vector<Vec3> out(size, Vec3::Zero());
   for (int k = 0; k < 3; ++k) {
     const ConfigNode* node = p.find(keys[static_cast<std::size_t>(k)]);
     if (node == nullptr) {
       continue;
     }
-    const Column c = read_quantity_list(*node, dim);
+    const Column c = read_quantity_list(*node, range.dim);
+    require_in_range(c, range);
     if (c.values_si.size() != size) {
       fail_at(*node, "expected " + std::to_string(size) + " entries, got " +
                          std::to_string(c.values_si.size()));
@@ -62,6 +62,19 @@ std::vector<Vec3> read_triples(const ConfigNode& p, const std::array<std::string
     }
   }
   return out;
+}
+
+/// The `roll` of a steering law (default 0).
+double roll(const ConfigNode& p) {
+  return read_in_or(p, "roll", ranges::k_attitude_angle, 0.0);
+}
+
+/// The `times` of an Euler table: strictly increasing, each inside k_table_time.
+std::vector<double> read_times(const ConfigNode& p) {
+  const Column times = read_quantity_list(p.at("times", "a list of times"), Dim::time);
+  require_strictly_increasing(times, "times");
+  require_in_range(times, ranges::k_table_time);
+  return times.values_si;
 }
 
 std::shared_ptr<const SteeringLaw> read_law(const ModelChoice& c, double azimuth_rad) {
@@ -79,48 +92,46 @@ std::shared_ptr<const SteeringLaw> read_law(const ModelChoice& c, double azimuth
       return std::make_shared<HoldAttitude>(HoldAttitude::at_phase_start());
     }
     const ConfigNode& p = params_or_empty(c);
-    return std::make_shared<HoldAttitude>(HoldAttitude::launch_inertial(
-        p.quantity_or("yaw", Dim::angle, 0.0), p.quantity_or("pitch", Dim::angle, 0.0),
-        p.quantity_or("roll", Dim::angle, 0.0)));
+    const Vec3 angles = read_vec3_in(p, {"yaw", "pitch", "roll"}, ranges::k_attitude_angle);
+    return std::make_shared<HoldAttitude>(
+        HoldAttitude::launch_inertial(angles[0], angles[1], angles[2]));
   }
   const ConfigNode& p = params_or_empty(c);
   return located(p, [&]() -> std::shared_ptr<const SteeringLaw> {
     if (c.name == "gravity_turn") {
       GravityTurnConfig g;
       g.launch_azimuth_rad = azimuth_rad;
-      g.roll_rad = p.quantity_or("roll", Dim::angle, 0.0);
-      g.min_speed_m_s = p.quantity_or("min_speed", Dim::speed, g.min_speed_m_s);
+      g.roll_rad = roll(p);
+      g.min_speed_m_s = read_in_or(p, "min_speed", ranges::k_min_speed, g.min_speed_m_s);
       return std::make_shared<GravityTurn>(g);
     }
     if (c.name == "pitch_rate") {
-      return std::make_shared<PitchRate>(PitchRateConfig{azimuth_rad,
-                                                         p.quantity("rate", Dim::angular_rate),
-                                                         p.quantity_or("roll", Dim::angle, 0.0)});
+      return std::make_shared<PitchRate>(
+          PitchRateConfig{azimuth_rad, read_in(p, "rate", ranges::k_steering_rate), roll(p)});
     }
     if (c.name == "pitch_kick") {
-      return std::make_shared<PitchKick>(PitchKickConfig{
-          azimuth_rad, p.quantity("angle", Dim::angle), p.quantity("rate", Dim::angular_rate),
-          p.quantity_or("roll", Dim::angle, 0.0)});
+      return std::make_shared<PitchKick>(
+          PitchKickConfig{azimuth_rad, read_in(p, "angle", ranges::k_kick_angle),
+                          read_in(p, "rate", ranges::k_steering_rate), roll(p)});
     }
     if (c.name == "linear_tangent") {
       return std::make_shared<LinearTangent>(LinearTangentConfig{
-          azimuth_rad, p.quantity("a", Dim::dimensionless), p.quantity("b", Dim::frequency),
-          read_time_origin(p), p.quantity_or("roll", Dim::angle, 0.0)});
+          azimuth_rad, read_in(p, "a", ranges::k_tangent_a), read_in(p, "b", ranges::k_tangent_b),
+          read_time_origin(p), roll(p)});
     }
     if (c.name == "bilinear_tangent") {
       return std::make_shared<BilinearTangent>(BilinearTangentConfig{
-          azimuth_rad, p.quantity("a1", Dim::dimensionless), p.quantity("b1", Dim::frequency),
-          p.quantity_or("a2", Dim::dimensionless, 1.0), p.quantity_or("b2", Dim::frequency, 0.0),
-          read_time_origin(p), p.quantity_or("roll", Dim::angle, 0.0)});
+          azimuth_rad, read_in(p, "a1", ranges::k_tangent_a), read_in(p, "b1", ranges::k_tangent_b),
+          read_in_or(p, "a2", ranges::k_tangent_a, 1.0),
+          read_in_or(p, "b2", ranges::k_tangent_b, 0.0), read_time_origin(p), roll(p)});
     }
     if (c.name == "euler_angles") {
       EulerAngleTableConfig e;
       e.reference = read_reference(p);
       e.time_origin = read_time_origin(p);
-      const Column times = read_quantity_list(p.at("times", "a list of times"), Dim::time);
-      require_strictly_increasing(times, "times");
-      e.times_s = times.values_si;
-      e.angles_rad = read_triples(p, {"yaw", "pitch", "roll"}, Dim::angle, e.times_s.size());
+      e.times_s = read_times(p);
+      e.angles_rad =
+          read_triples(p, {"yaw", "pitch", "roll"}, ranges::k_table_angle, e.times_s.size());
       e.ends = read_ends(p);
       e.method = read_method(p, "method", interp::Method::linear);
       if (const ConfigNode* method = p.find("method")) {
@@ -132,16 +143,15 @@ std::shared_ptr<const SteeringLaw> read_law(const ModelChoice& c, double azimuth
     // euler_rates
     EulerRateTableConfig e;
     e.reference = read_reference(p);
-    const Column times = read_quantity_list(p.at("times", "a list of times"), Dim::time);
-    require_strictly_increasing(times, "times");
-    e.times_s = times.values_si;
+    e.times_s = read_times(p);
     if (e.times_s.size() < 2) {
       fail_at(p.at("times"), "expected at least 2 times (one rate per interval between them)");
     }
-    e.rates_rad_s = read_triples(p, {"yaw_rate", "pitch_rate", "roll_rate"}, Dim::angular_rate,
-                                 e.times_s.size() - 1);
+    e.rates_rad_s = read_triples(p, {"yaw_rate", "pitch_rate", "roll_rate"},
+                                 ranges::k_steering_rate, e.times_s.size() - 1);
     if (const ConfigNode* initial = p.find("initial")) {
-      e.initial_angles_rad = read_vec3(*initial, {"yaw", "pitch", "roll"}, Dim::angle);
+      e.initial_angles_rad =
+          read_vec3_in(*initial, {"yaw", "pitch", "roll"}, ranges::k_attitude_angle);
     }
     e.ends = read_ends(p);
     return std::make_shared<EulerRateTable>(std::move(e));
@@ -150,22 +160,22 @@ std::shared_ptr<const SteeringLaw> read_law(const ModelChoice& c, double azimuth
 
 AxisLimits read_limits(const ConfigNode& p) {
   AxisLimits l;
-  l.moment_max_Nm = read_axes(p, "max_moment", Dim::moment, k_inf);
-  l.attitude_deadband_rad = read_axes(p, "attitude_deadband", Dim::angle, 0.0);
-  l.rate_deadband_rad_s = read_axes(p, "rate_deadband", Dim::angular_rate, k_inf);
+  l.moment_max_Nm = read_axes_in(p, "max_moment", ranges::k_max_moment, k_inf);
+  l.attitude_deadband_rad = read_axes_in(p, "attitude_deadband", ranges::k_attitude_deadband, 0.0);
+  l.rate_deadband_rad_s = read_axes_in(p, "rate_deadband", ranges::k_rate_deadband, k_inf);
   return l;
 }
 
 PdMomentConfig read_pd(const ConfigNode& p) {
-  return PdMomentConfig{read_axes(p, "kp", k_kp_dim, 0.0), read_axes(p, "kd", k_kd_dim, 0.0),
-                        read_limits(p)};
+  return PdMomentConfig{read_axes_in(p, "kp", ranges::k_gain, 0.0),
+                        read_axes_in(p, "kd", ranges::k_damping_gain, 0.0), read_limits(p)};
 }
 
 ThrustVectorControlConfig read_tvc(const ConfigNode& p) {
   ThrustVectorControlConfig t;
   t.pd = read_pd(p);
-  t.gimbal_max_rad = p.quantity("gimbal_max", Dim::angle);
-  t.gimbal_rate_max_rad_s = p.quantity_or("gimbal_rate_max", Dim::angular_rate, k_inf);
+  t.gimbal_max_rad = read_in(p, "gimbal_max", ranges::k_gimbal_max);
+  t.gimbal_rate_max_rad_s = read_in_or(p, "gimbal_rate_max", ranges::k_gimbal_rate_max, k_inf);
   return t;
 }
 
@@ -188,10 +198,10 @@ std::shared_ptr<const SteeringLaw> read_steering(const ConfigNode& node,
   }
   SpinConfig s;
   if (spin->is_scalar()) {
-    s.spin_rate_rad_s = spin->quantity(Dim::angular_rate);
+    s.spin_rate_rad_s = read_in(*spin, ranges::k_body_rate);
   } else {
-    s.spin_rate_rad_s = spin->quantity("rate", Dim::angular_rate);
-    s.roll_at_phase_start_rad = spin->quantity_or("roll", Dim::angle, 0.0);
+    s.spin_rate_rad_s = read_in(*spin, "rate", ranges::k_body_rate);
+    s.roll_at_phase_start_rad = roll(*spin);
   }
   return located(*spin, [&] { return std::make_shared<Spin>(law, s); });
 }
@@ -207,8 +217,9 @@ std::shared_ptr<const ControlLaw> read_control(const ConfigNode& node) {
   return located(p, [&]() -> std::shared_ptr<const ControlLaw> {
     if (c.name == "ideal_torque") {
       IdealTorqueConfig t;
-      t.natural_frequency_rad_s = read_axes(p, "natural_frequency", Dim::angular_rate, 1.0);
-      t.damping_ratio = read_axes(p, "damping_ratio", Dim::dimensionless, 0.7);
+      t.natural_frequency_rad_s =
+          read_axes_in(p, "natural_frequency", ranges::k_natural_frequency, 1.0);
+      t.damping_ratio = read_axes_in(p, "damping_ratio", ranges::k_damping_ratio, 0.7);
       t.limits = read_limits(p);
       return std::make_shared<IdealTorque>(t);
     }
@@ -220,9 +231,9 @@ std::shared_ptr<const ControlLaw> read_control(const ConfigNode& node) {
       return std::make_shared<ThrustVectorControl>(tvc);
     }
     const ConfigNode& jets = p.at("roll_jets", "the roll jets {jet_moment, deadband, rate_gain}");
-    const RollJetsConfig j{jets.quantity("jet_moment", Dim::moment),
-                           jets.quantity_or("deadband", Dim::angle, 0.0),
-                           jets.quantity_or("rate_gain", Dim::time, 0.0)};
+    const RollJetsConfig j{read_in(jets, "jet_moment", ranges::k_jet_moment),
+                           read_in_or(jets, "deadband", ranges::k_attitude_deadband, 0.0),
+                           read_in_or(jets, "rate_gain", ranges::k_rate_gain, 0.0)};
     return std::make_shared<CompositeControl>(tvc, j);
   });
 }

@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace simspace::io {
 namespace {
@@ -137,6 +138,81 @@ std::vector<std::string> read_names(const ConfigNode& parent, std::string_view k
     out.push_back(item.as_string());
   }
   return out;
+}
+
+std::string range_text(const Range& range, std::string_view unit) {
+  const double factor = unit.empty() ? 1.0 : parse_unit(unit).factor_to_si;
+  const std::string symbol = !unit.empty() ? std::string(unit)
+                             : range.dim == Dim::dimensionless ? std::string()
+                                                               : si_unit(range.dim);
+  const auto end = [&](double value_si) {
+    return symbol.empty() ? fmt::format("{:g}", value_si / factor)
+                          : fmt::format("{:g} {}", value_si / factor, symbol);
+  };
+  const bool low = std::isfinite(range.min_si);
+  const bool high = std::isfinite(range.max_si);
+  if (low && high) {
+    return fmt::format("within {}{}, {}{}", range.min_open ? "(" : "[", end(range.min_si),
+                       end(range.max_si), range.max_open ? ")" : "]");
+  }
+  if (low) return fmt::format("{} {}", range.min_open ? ">" : ">=", end(range.min_si));
+  if (high) return fmt::format("{} {}", range.max_open ? "<" : "<=", end(range.max_si));
+  return "finite";
+}
+
+double read_in(const ConfigNode& node, const Range& range) {
+  const double value = node.quantity(range.dim);
+  if (!range.contains(value)) {
+    const std::string& text = node.as_string();
+    fail_at(node, fmt::format("expected {} {}, got '{}'", range.what,
+                              range_text(range, unit_text(text, node.where())), text));
+  }
+  return value;
+}
+
+double read_in(const ConfigNode& parent, std::string_view key, const Range& range) {
+  return read_in(parent.at(key, range.what), range);
+}
+
+double read_in_or(const ConfigNode& parent, std::string_view key, const Range& range,
+                  double fallback_si) {
+  const ConfigNode* node = parent.find(key);
+  return node == nullptr ? fallback_si : read_in(*node, range);
+}
+
+Vec3 read_vec3_in(const ConfigNode& node, const std::array<std::string_view, 3>& components,
+                  const Range& range) {
+  if (!node.is_map() && !node.is_null()) {
+    fail_at(node, fmt::format("expected a map {{{}}} of {}", fmt::join(components, ", "),
+                              describe(range.dim)));
+  }
+  Vec3 out;
+  for (std::size_t i = 0; i < 3; ++i) {
+    out[static_cast<int>(i)] = read_in_or(node, components[i], range, 0.0);
+  }
+  return out;
+}
+
+Vec3 read_vec3_in_or_zero(const ConfigNode& parent, std::string_view key,
+                          const std::array<std::string_view, 3>& components, const Range& range) {
+  const ConfigNode* node = parent.find(key);
+  return node == nullptr ? Vec3::Zero() : read_vec3_in(*node, components, range);
+}
+
+Vec3 read_axes_in(const ConfigNode& parent, std::string_view key, const Range& range,
+                  double fallback_si) {
+  const ConfigNode* node = parent.find(key);
+  if (node == nullptr) {
+    return Vec3::Constant(fallback_si);
+  }
+  if (node->is_scalar()) {
+    return Vec3::Constant(read_in(*node, range));
+  }
+  if (!node->is_map()) {
+    fail_at(*node, "expected " + describe(range.dim) + " for every axis, or a map {x, y, z}");
+  }
+  return Vec3(read_in_or(*node, "x", range, fallback_si), read_in_or(*node, "y", range, fallback_si),
+              read_in_or(*node, "z", range, fallback_si));
 }
 
 double read_non_negative(const ConfigNode& parent, std::string_view key, const Dimension& dim,

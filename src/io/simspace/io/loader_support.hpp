@@ -13,6 +13,7 @@
 
 #include "simspace/core/error.hpp"
 #include "simspace/io/config_node.hpp"
+#include "simspace/io/input_ranges.hpp"
 #include "simspace/math/types.hpp"
 
 namespace simspace::io {
@@ -77,6 +78,34 @@ auto located(const ConfigNode& node, F&& build) -> decltype(build()) {
 
 /// Throws InputError at `node` with `message`.
 [[noreturn]] void fail_at(const ConfigNode& node, const std::string& message);
+
+/// The quantity at `node` (of `range.dim`), which must be inside `range`; otherwise InputError at
+/// the node: "expected a latitude within [-90 deg, 90 deg], got '100 deg'" (the range in the
+/// unit the value was written in).
+double read_in(const ConfigNode& node, const Range& range);
+
+/// As `read_in` for the required `key` of `parent`.
+double read_in(const ConfigNode& parent, std::string_view key, const Range& range);
+
+/// As `read_in` for an optional `key` of `parent`; `fallback_si` (not checked) when absent.
+double read_in_or(const ConfigNode& parent, std::string_view key, const Range& range,
+                  double fallback_si);
+
+/// `range` as text with its ends in `unit` (a unit expression; SI when empty): "within
+/// [-90 deg, 90 deg]", "> 0 s", ">= 0 kg", "within (0 s, 1e+08 s]".
+std::string range_text(const Range& range, std::string_view unit);
+
+/// As `read_vec3` with every component inside `range`.
+Vec3 read_vec3_in(const ConfigNode& node, const std::array<std::string_view, 3>& components,
+                  const Range& range);
+
+/// As `read_vec3_in` for the optional `key` of `parent`; zero when the key is absent.
+Vec3 read_vec3_in_or_zero(const ConfigNode& parent, std::string_view key,
+                          const std::array<std::string_view, 3>& components, const Range& range);
+
+/// As `read_axes` with every axis inside `range` (the fallback is not checked).
+Vec3 read_axes_in(const ConfigNode& parent, std::string_view key, const Range& range,
+                  double fallback_si);
 
 /// Reads the quantity `key` of `parent` (required) and checks it is >= 0 (`allow_zero`) or > 0.
 double read_non_negative(const ConfigNode& parent, std::string_view key, const Dimension& dim,

@@ -25,44 +25,44 @@ namespace {
 
 using constants::k_deg;
 
-math::Geodetic read_geodetic(const ConfigNode& node) {
+/// A geodetic position {latitude, longitude, altitude}, the altitude inside `altitude`.
+math::Geodetic read_geodetic(const ConfigNode& node, const Range& altitude) {
   if (!node.is_map()) {
     fail_at(node, "expected a position {latitude, longitude, altitude}");
   }
   math::Geodetic g;
-  const ConfigNode& lat = node.at("latitude", "the geodetic latitude, an angle");
-  g.lat_rad = lat.quantity(Dim::angle);
-  if (!(std::abs(g.lat_rad) <= 90.0 * k_deg)) {
-    fail_at(lat, "a latitude must be within [-90 deg, 90 deg], got '" + lat.as_string() + "'");
-  }
-  g.lon_rad = node.quantity("longitude", Dim::angle);
-  g.alt_m = node.quantity_or("altitude", Dim::length, 0.0);
+  g.lat_rad = read_in(node, "latitude", ranges::k_latitude);
+  g.lon_rad = read_in(node, "longitude", ranges::k_longitude);
+  g.alt_m = read_in_or(node, "altitude", altitude, 0.0);
   return g;
 }
 
 sim::LaunchConfig read_launch(const ConfigNode& node) {
   sim::LaunchConfig launch;
-  launch.site = read_geodetic(node.at("site", "the launch site {latitude, longitude, altitude}"));
-  launch.azimuth_rad = node.quantity_or("azimuth", Dim::angle, 0.0);
+  launch.site = read_geodetic(node.at("site", "the launch site {latitude, longitude, altitude}"),
+                              ranges::k_site_altitude);
+  launch.azimuth_rad = read_in_or(node, "azimuth", ranges::k_azimuth, 0.0);
   const ConfigNode* station = node.find("tracking_station");
-  launch.tracking_station = station == nullptr ? launch.site : read_geodetic(*station);
+  launch.tracking_station =
+      station == nullptr ? launch.site : read_geodetic(*station, ranges::k_site_altitude);
   return launch;
 }
 
 sim::InitialStateConfig read_initial(const ConfigNode& node, const sim::LaunchConfig& launch) {
   sim::InitialStateConfig ic;
   const ConfigNode* position = node.find("position");
-  ic.position = position == nullptr ? launch.site : read_geodetic(*position);
+  ic.position = position == nullptr ? launch.site : read_geodetic(*position, ranges::k_altitude);
   ic.velocity_ned_m_s =
-      read_vec3_or_zero(node, "velocity_ned", {"north", "east", "down"}, Dim::speed);
-  ic.velocity_body_m_s = read_vec3_or_zero(node, "velocity_body", {"x", "y", "z"}, Dim::speed);
+      read_vec3_in_or_zero(node, "velocity_ned", {"north", "east", "down"}, ranges::k_velocity);
+  ic.velocity_body_m_s =
+      read_vec3_in_or_zero(node, "velocity_body", {"x", "y", "z"}, ranges::k_velocity);
   // Default attitude: standing on the pad, nose up, belly (body z) toward downrange.
   ic.euler_ned_rad = Vec3(launch.azimuth_rad, 90.0 * k_deg, 0.0);
   if (const ConfigNode* attitude = node.find("attitude")) {
-    ic.euler_ned_rad = read_vec3(*attitude, {"yaw", "pitch", "roll"}, Dim::angle);
+    ic.euler_ned_rad = read_vec3_in(*attitude, {"yaw", "pitch", "roll"}, ranges::k_attitude_angle);
   }
   if (const ConfigNode* rates = node.find("body_rates")) {
-    ic.omega_body_rad_s = read_vec3(*rates, {"p", "q", "r"}, Dim::angular_rate);
+    ic.omega_body_rad_s = read_vec3_in(*rates, {"p", "q", "r"}, ranges::k_body_rate);
     if (const ConfigNode* rel = rates->find("relative_to")) {
       ic.omega_relative_to_earth = rel->as_one_of({"earth", "inertial"}) == "earth";
     }
@@ -85,11 +85,11 @@ sim::IntegratorConfig read_integrator(const ConfigNode& node, sim::IntegratorCon
     }
   }
   ode::StepperOptions& o = base.options;
-  o.step_s = read_non_negative_or(node, "step", Dim::time, o.step_s, false);
-  o.abs_tol = read_non_negative_or(node, "abs_tol", Dim::dimensionless, o.abs_tol, false);
-  o.rel_tol = read_non_negative_or(node, "rel_tol", Dim::dimensionless, o.rel_tol, false);
-  o.min_step_s = read_non_negative_or(node, "min_step", Dim::time, o.min_step_s, false);
-  o.max_step_s = read_non_negative_or(node, "max_step", Dim::time, o.max_step_s, false);
+  o.step_s = read_in_or(node, "step", ranges::k_step, o.step_s);
+  o.abs_tol = read_in_or(node, "abs_tol", ranges::k_tolerance, o.abs_tol);
+  o.rel_tol = read_in_or(node, "rel_tol", ranges::k_tolerance, o.rel_tol);
+  o.min_step_s = read_in_or(node, "min_step", ranges::k_step, o.min_step_s);
+  o.max_step_s = read_in_or(node, "max_step", ranges::k_max_step, o.max_step_s);
   located(node, [&] { return ode::make_stepper(base.method, base.options); });
   return base;
 }
@@ -110,17 +110,17 @@ SimulationSection read_simulation(const ConfigNode& node) {
   }
   if (const ConfigNode* output = node.find("output")) {
     s.config.output_interval_s =
-        read_non_negative_or(*output, "interval", Dim::time, s.config.output_interval_s);
+        read_in_or(*output, "interval", ranges::k_output_interval, s.config.output_interval_s);
   }
-  s.config.max_time_s =
-      read_non_negative_or(node, "max_time", Dim::time, s.config.max_time_s, false);
+  s.config.max_time_s = read_in_or(node, "max_time", ranges::k_max_time, s.config.max_time_s);
   s.config.event_time_tol_s =
-      read_non_negative_or(node, "event_tolerance", Dim::time, s.config.event_time_tol_s, false);
+      read_in_or(node, "event_tolerance", ranges::k_event_tolerance, s.config.event_time_tol_s);
   s.config.stop_at_ground_impact =
       node.get_or<bool>("stop_at_ground_impact", s.config.stop_at_ground_impact);
   s.config.inertia_rate_term = node.get_or<bool>("inertia_rate_term", s.config.inertia_rate_term);
-  s.config.actuator_time_constant_s = read_non_negative_or(
-      node, "actuator_time_constant", Dim::time, s.config.actuator_time_constant_s, false);
+  s.config.actuator_time_constant_s = read_in_or(
+      node, "actuator_time_constant", ranges::k_actuator_time_constant,
+      s.config.actuator_time_constant_s);
   return s;
 }
 
@@ -130,33 +130,34 @@ ode::Direction read_direction(const ConfigNode& node) {
                        : (d == "falling" ? ode::Direction::falling : ode::Direction::either);
 }
 
-/// A crossing written as a value, or as {value, direction}.
-void read_crossing(const ConfigNode& node, const Dimension& dim, sim::EndCondition& c) {
+/// A crossing written as a value, or as {value, direction}; the value inside `range`.
+void read_crossing(const ConfigNode& node, const Range& range, sim::EndCondition& c) {
   if (node.is_map()) {
-    c.value = node.quantity("value", dim);
+    c.value = read_in(node, "value", range);
     if (const ConfigNode* dir = node.find("direction")) {
       c.direction = read_direction(*dir);
     }
     return;
   }
-  c.value = node.quantity(dim);
+  c.value = read_in(node, range);
 }
 
 struct EndKey {
   std::string_view key;
   sim::EndCondition::Kind kind;
-  Dimension dim;
+  const Range* range;
 };
 
 constexpr std::array<EndKey, 8> k_crossings{{
-    {"time", sim::EndCondition::Kind::mission_time, Dim::time},
-    {"time_in_phase", sim::EndCondition::Kind::phase_time, Dim::time},
-    {"altitude", sim::EndCondition::Kind::altitude, Dim::length},
-    {"inertial_speed", sim::EndCondition::Kind::inertial_speed, Dim::speed},
-    {"relative_speed", sim::EndCondition::Kind::relative_speed, Dim::speed},
-    {"mach", sim::EndCondition::Kind::mach, Dim::dimensionless},
-    {"dynamic_pressure", sim::EndCondition::Kind::dynamic_pressure, Dim::pressure},
-    {"flight_path_angle", sim::EndCondition::Kind::flight_path_angle, Dim::angle},
+    {"time", sim::EndCondition::Kind::mission_time, &ranges::k_end_time},
+    {"time_in_phase", sim::EndCondition::Kind::phase_time, &ranges::k_end_time},
+    {"altitude", sim::EndCondition::Kind::altitude, &ranges::k_altitude},
+    {"inertial_speed", sim::EndCondition::Kind::inertial_speed, &ranges::k_end_speed},
+    {"relative_speed", sim::EndCondition::Kind::relative_speed, &ranges::k_end_speed},
+    {"mach", sim::EndCondition::Kind::mach, &ranges::k_mach},
+    {"dynamic_pressure", sim::EndCondition::Kind::dynamic_pressure, &ranges::k_dynamic_pressure},
+    {"flight_path_angle", sim::EndCondition::Kind::flight_path_angle,
+     &ranges::k_flight_path_angle},
 }};
 
 std::vector<sim::EndCondition> read_end(const ConfigNode& node, const vehicle::Vehicle& veh) {
@@ -171,12 +172,7 @@ std::vector<sim::EndCondition> read_end(const ConfigNode& node, const vehicle::V
                                         [&](const EndKey& k) { return k.key == entry.name(); });
     if (crossing != k_crossings.end()) {
       c.kind = crossing->kind;
-      read_crossing(entry, crossing->dim, c);
-      if ((c.kind == sim::EndCondition::Kind::mission_time ||
-           c.kind == sim::EndCondition::Kind::phase_time) &&
-          !(c.value >= 0.0)) {
-        fail_at(entry, "a time must be >= 0");
-      }
+      read_crossing(entry, *crossing->range, c);
     } else if (entry.name() == "burnout") {
       c.kind = sim::EndCondition::Kind::burnout;
       c.motor = entry.as_string();

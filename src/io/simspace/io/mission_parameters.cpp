@@ -44,6 +44,11 @@ MissionParameters::MissionParameters(ConfigNode tree, std::vector<std::string> k
     handles_.push_back(std::move(h));
   }
   build_ = build_mission_parts(tree_, shared_.get());
+  // After the build, which reported any key the mission does not read: reading the text now
+  // marks nothing that could hide one.
+  for (Handle& h : handles_) {
+    h.unit = exact_si_unit(h.node->as_string(), h.node->where());
+  }
   dirty_phases_.reserve(handles_.size());
 }
 
@@ -58,7 +63,7 @@ std::shared_ptr<const sim::MissionConfig> MissionParameters::apply(
   for (std::size_t i = 0; i < handles_.size(); ++i) {
     Handle& h = handles_[i];
     if (values_si[i] == h.value) continue;  // bit-equal (NaN before the first apply)
-    h.node->merge(ConfigNode::make_scalar(fmt::format("{:.17g}", values_si[i]),
+    h.node->merge(ConfigNode::make_scalar(exact_text(values_si[i], h.unit),
                                           SourceLocation{source_, 0, h.key}));
     h.value = values_si[i];
     if (h.phase < 0) {

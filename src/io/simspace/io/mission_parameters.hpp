@@ -49,6 +49,7 @@ class MissionParameters {
     ConfigNode* node = nullptr;  ///< the key's node in tree_ (stable: values only change)
     long phase = -1;             ///< the index i of a key below phases[i]; -1: another section
     double value = 0.0;          ///< the value last written (NaN before the first apply)
+    std::string unit;            ///< the SI unit values are written in (exact_si_unit)
   };
 
   /// Builds the mission anew (`whole`) or only the phases in dirty_phases_.

@@ -615,7 +615,8 @@ std::shared_ptr<sim::MissionConfig> build_with_values(const MissionProblem& prob
   for (std::size_t i = 0; i < keys.size(); ++i) {
     const SourceLocation where{problem.problem_file.string(), 0, keys[i]};
     ConfigNode& node = node_at_path(tree, keys[i], where);
-    node.merge(ConfigNode::make_scalar(fmt::format("{:.17g}", values[i]), where));
+    const std::string unit = node.is_scalar() ? exact_si_unit(node.as_string(), node.where()) : "";
+    node.merge(ConfigNode::make_scalar(exact_text(values[i], unit), where));
   }
   return build_mission(tree, problem.shared.get());
 }

@@ -78,38 +78,80 @@ constexpr std::array k_units{
     UnitSymbol{"W", 1.0, Dim::power},
 };
 
-/// Names of the dimensions readers ask for, with their article, for error messages. Where two
-/// names share a dimension (energy and moment) the first is used.
+/// Names of the dimensions readers ask for, with their article, for error messages, and the
+/// largest magnitude accepted of each (SI; docs/units.md, "Largest values"). Where two names
+/// share a dimension (energy and moment) the first is used.
 struct DimensionName {
   Dimension dim;
   std::string_view phrase;
+  double largest_si;
   std::string_view symbol = {};  // named SI unit, where there is one
 };
 
+/// The bound of the dimensions without a name (gains in N*m/rad, coefficients per rad...).
+constexpr double k_largest_unnamed_si = 1.0e12;
+
+// The bounds are orders of magnitude above the largest real values: a Saturn V-class launcher
+// (3e6 kg, 3.5e7 N, ~1e9 kg*m^2), escape speed (1.1e4 m/s), the Sun's GM (1.3e20 m^3/s^2).
 constexpr std::array k_dimension_names{
-    DimensionName{Dim::dimensionless, "a plain number"},
-    DimensionName{Dim::length, "a length"},
-    DimensionName{Dim::mass, "a mass"},
-    DimensionName{Dim::time, "a time"},
-    DimensionName{Dim::temperature, "an absolute temperature"},
-    DimensionName{Dim::angle, "an angle"},
-    DimensionName{Dim::area, "an area"},
-    DimensionName{Dim::volume, "a volume"},
-    DimensionName{Dim::speed, "a speed"},
-    DimensionName{Dim::acceleration, "an acceleration"},
-    DimensionName{Dim::frequency, "a frequency", "Hz"},
-    DimensionName{Dim::angular_rate, "an angular rate"},
-    DimensionName{Dim::angular_acceleration, "an angular acceleration"},
-    DimensionName{Dim::force, "a force", "N"},
-    DimensionName{Dim::pressure, "a pressure", "Pa"},
-    DimensionName{Dim::density, "a density"},
-    DimensionName{Dim::mass_flow, "a mass flow"},
-    DimensionName{Dim::inertia, "a moment of inertia"},
-    DimensionName{Dim::energy, "an energy or moment", "J, N*m"},
-    DimensionName{Dim::power, "a power", "W"},
-    DimensionName{Dim::impulse, "an impulse"},
-    DimensionName{Dim::gravitational_parameter, "a gravitational parameter"},
+    DimensionName{Dim::dimensionless, "a plain number", 1.0e12},
+    DimensionName{Dim::length, "a length", 1.0e10},
+    DimensionName{Dim::mass, "a mass", 1.0e9},
+    DimensionName{Dim::time, "a time", 1.0e9},
+    DimensionName{Dim::temperature, "an absolute temperature", 1.0e5},
+    DimensionName{Dim::angle, "an angle", 100.0 * constants::k_two_pi},  // 100 rev
+    DimensionName{Dim::area, "an area", 1.0e6},
+    DimensionName{Dim::volume, "a volume", 1.0e9},
+    DimensionName{Dim::speed, "a speed", 1.0e6},
+    DimensionName{Dim::acceleration, "an acceleration", 1.0e6},
+    DimensionName{Dim::frequency, "a frequency", 1.0e6, "Hz"},
+    DimensionName{Dim::angular_rate, "an angular rate", 1.0e3},
+    DimensionName{Dim::angular_acceleration, "an angular acceleration", 1.0e6},
+    DimensionName{Dim::force, "a force", 1.0e9, "N"},
+    DimensionName{Dim::pressure, "a pressure", 1.0e9, "Pa"},
+    DimensionName{Dim::density, "a density", 1.0e5},
+    DimensionName{Dim::mass_flow, "a mass flow", 1.0e7},
+    DimensionName{Dim::inertia, "a moment of inertia", 1.0e12},
+    DimensionName{Dim::energy, "an energy or moment", 1.0e12, "J, N*m"},
+    DimensionName{Dim::power, "a power", 1.0e13, "W"},
+    DimensionName{Dim::impulse, "an impulse", 1.0e13},
+    DimensionName{Dim::gravitational_parameter, "a gravitational parameter", 1.0e21},
 };
+
+const DimensionName* find_name(const Dimension& dim) {
+  for (const DimensionName& n : k_dimension_names) {
+    if (n.dim == dim) {
+      return &n;
+    }
+  }
+  return nullptr;
+}
+
+/// `value_si` with its SI unit, "2e+10 m"; a plain number alone.
+std::string si_text(double value_si, const Dimension& dim) {
+  return dim == Dim::dimensionless ? fmt::format("{:g}", value_si)
+                                   : fmt::format("{:g} {}", value_si, si_unit(dim));
+}
+
+/// " (1e+07 km)": `value_si` in the unit of the quantity text `written`; "" when that has none,
+/// cannot be read or is an SI unit.
+std::string in_written_unit(double value_si, std::string_view written) {
+  const std::size_t end = written.find_first_not_of("0123456789+-.eE \t");
+  if (end == std::string_view::npos) return "";
+  const std::string_view unit = trim(written.substr(end));
+  try {
+    const double factor = parse_unit(unit).factor_to_si;
+    return factor == 1.0 ? "" : fmt::format(" ({:g} {})", value_si / factor, unit);
+  } catch (const InputError&) {
+    return "";
+  }
+}
+
+/// "a length", or "a quantity in kg*m/s" for a dimension without a name.
+std::string phrase_of(const Dimension& dim) {
+  const DimensionName* n = find_name(dim);
+  return n != nullptr ? std::string(n->phrase) : "a quantity in " + si_unit(dim);
+}
 
 std::string accepted_units() {
   std::vector<std::string_view> symbols;
@@ -267,12 +309,41 @@ std::string si_unit(const Dimension& dim) {
 }
 
 std::string describe(const Dimension& dim) {
-  for (const DimensionName& n : k_dimension_names) {
-    if (n.dim == dim) {
-      return fmt::format("{} ({})", n.phrase, n.symbol.empty() ? si_unit(dim) : n.symbol);
-    }
+  if (const DimensionName* n = find_name(dim)) {
+    return fmt::format("{} ({})", n->phrase, n->symbol.empty() ? si_unit(dim) : n->symbol);
   }
   return "a quantity in " + si_unit(dim);
+}
+
+bool needs_unit(const Dimension& dim) {
+  return dim.angle > 0;
+}
+
+double largest_accepted_si(const Dimension& dim) {
+  const DimensionName* n = find_name(dim);
+  return n != nullptr ? n->largest_si : k_largest_unnamed_si;
+}
+
+double checked_si(double value_si, const Dimension& dim, std::string_view written,
+                  const SourceLocation& where) {
+  if (!std::isfinite(value_si)) {
+    throw InputError(where, fmt::format("{} is not a finite number once converted to SI ({})",
+                                        in_quotes(trim(written)), si_unit(dim)));
+  }
+  const double largest = largest_accepted_si(dim);
+  if (!(std::abs(value_si) <= largest)) {
+    throw InputError(where, fmt::format("{} is {}: beyond the largest {} accepted, {}{} "
+                                        "(docs/units.md)",
+                                        in_quotes(trim(written)), si_text(value_si, dim),
+                                        phrase_of(dim).substr(phrase_of(dim).find(' ') + 1),
+                                        si_text(largest, dim), in_written_unit(largest, written)));
+  }
+  return value_si;
+}
+
+double in_unit_si(double value, const Unit& unit, std::string_view written,
+                  const SourceLocation& where) {
+  return checked_si(value * unit.factor_to_si, unit.dim, written, where);
 }
 
 std::optional<double> parse_number(std::string_view text) {
@@ -303,6 +374,15 @@ Unit parse_unit(std::string_view text, const SourceLocation& where) {
 }
 
 namespace {
+
+/// The units to suggest for a quantity of dimension `dim` written without one: "deg or rad"
+/// for an angle, "deg/s, rad/s or rev/s" for an angular rate, the SI unit otherwise.
+std::string angle_units_hint(const Dimension& dim) {
+  if (dim == Dim::angle) return "deg or rad";
+  if (dim == Dim::angular_rate) return "deg/s, rad/s or rev/s";
+  if (dim == Dim::angular_acceleration) return "deg/s^2 or rad/s^2";
+  return "e.g. " + si_unit(dim);
+}
 
 /// The number of a quantity's text and the unit expression after it ("" for none).
 struct QuantityParts {
@@ -338,7 +418,34 @@ Quantity parse_quantity(std::string_view text, const SourceLocation& where) {
     return {parts.value, Dim::dimensionless, false};
   }
   const Unit unit = UnitReader(parts.unit, text, where).read();
-  return {parts.value * unit.factor_to_si, unit.dim, true};
+  const double value_si = parts.value * unit.factor_to_si;
+  if (!std::isfinite(value_si)) {
+    throw InputError(where, fmt::format("{} is not a finite number once converted to SI ({})",
+                                        in_quotes(trim(text)), si_unit(unit.dim)));
+  }
+  return {value_si, unit.dim, true};
+}
+
+std::string exact_si_unit(std::string_view text, const SourceLocation& where) {
+  const Quantity q = parse_quantity(text, where);
+  if (!q.has_unit || q.dim == Dim::dimensionless) {
+    return "";
+  }
+  if (q.dim == Dim::frequency) {
+    return "Hz";
+  }
+  const std::string unit = si_unit(q.dim);
+  try {
+    (void)parse_unit(unit);
+  } catch (const InputError&) {
+    return "";
+  }
+  return unit;
+}
+
+std::string exact_text(double value_si, std::string_view unit) {
+  return unit.empty() ? fmt::format("{:.17g}", value_si)
+                      : fmt::format("{:.17g} {}", value_si, unit);
 }
 
 std::string unit_text(std::string_view text, const SourceLocation& where) {
@@ -352,7 +459,12 @@ double parse_quantity(std::string_view text, const Dimension& expected,
     throw InputError(where, "expected " + describe(expected) + ", got " + in_quotes(trim(text)) +
                                 " (" + describe(q.dim) + ")");
   }
-  return q.value_si;
+  if (!q.has_unit && q.value_si != 0.0 && needs_unit(expected)) {
+    throw InputError(where, fmt::format("{} needs a unit ({}), got the plain number {}",
+                                        phrase_of(expected), angle_units_hint(expected),
+                                        in_quotes(trim(text))));
+  }
+  return checked_si(q.value_si, expected, text, where);
 }
 
 }  // namespace simspace::io

@@ -113,9 +113,45 @@ Quantity parse_quantity(std::string_view text, const SourceLocation& where = {})
 std::string unit_text(std::string_view text, const SourceLocation& where = {});
 
 /// Parses a quantity and checks that it has dimension `expected`; returns the SI value
-/// (radians for angles). A plain number is accepted for any dimension and taken as SI. A unit of
-/// another dimension throws InputError "expected a speed (m/s), got '3 kg' (a mass)".
+/// (radians for angles), checked by `checked_si`. A plain number is taken as SI, except where
+/// `needs_unit(expected)` (an angle, an angular rate): there only a plain 0 is accepted. A unit
+/// of another dimension throws InputError "expected a speed (m/s), got '3 kg' (a mass)".
 double parse_quantity(std::string_view text, const Dimension& expected,
                       const SourceLocation& where = {});
+
+/// The unit in which an SI value replacing the quantity written `text` reads back exactly, with
+/// the dimension `text` has: the SI unit of that dimension as the grammar spells it ("rad",
+/// "kg*m^2", "Hz" for 1/s), or "" when `text` is a plain number or the SI unit has no
+/// spelling (1/rad: then a plain number, which such a dimension accepts). For programs that
+/// write values into a mission tree (the optimiser's design keys).
+std::string exact_si_unit(std::string_view text, const SourceLocation& where = {});
+
+/// `value_si` at full precision ("{:.17g}") followed by " unit" unless `unit` is empty.
+std::string exact_text(double value_si, std::string_view unit);
+
+/// Whether a plain number is refused for a quantity of dimension `dim` (docs/units.md, "The
+/// default-SI rule"): dimensions with a plane angle in the numerator (angle, angular rate,
+/// angular acceleration), where degrees and radians are both common and a wrong guess is off by
+/// a factor of 57. A zero means the same in every unit and is accepted.
+bool needs_unit(const Dimension& dim);
+
+/// The largest magnitude accepted for a quantity of dimension `dim`, in SI (docs/units.md,
+/// "Largest values"): far beyond anything a launch vehicle, its trajectory or its planet can
+/// have, so that only a mistake (a wrong unit, a stray exponent) reaches it. Dimensions
+/// without a name share one bound.
+double largest_accepted_si(const Dimension& dim);
+
+/// `value_si`, the SI value of the quantity written `written` (its text in the user's units),
+/// of dimension `dim`, when it is finite and its magnitude at most largest_accepted_si(dim).
+/// Throws InputError at `where` otherwise: "'1e308 km' is not a finite length in SI (m)",
+/// "'2e7 km' exceeds the largest length accepted, 1e+10 m". Every value read from input
+/// (quantities, lists, CSV columns) passes through here after its unit conversion.
+double checked_si(double value_si, const Dimension& dim, std::string_view written,
+                  const SourceLocation& where);
+
+/// A plain number `value`, written `written`, of a list whose one unit is `unit`: its SI value
+/// `value * unit.factor_to_si`, checked by `checked_si`.
+double in_unit_si(double value, const Unit& unit, std::string_view written,
+                  const SourceLocation& where);
 
 }  // namespace simspace::io

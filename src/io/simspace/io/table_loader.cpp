@@ -23,21 +23,27 @@ Column read_list(const ConfigNode& list, const ConfigNode* unit_node, const Dime
     fail_at(list,
             "expected a list of " + describe(dim) + " ([1 s, 2 s] or {values: [1, 2], unit: s})");
   }
-  double factor = 1.0;
+  Unit unit{1.0, dim};
   if (unit_node != nullptr) {
-    const Unit unit = parse_unit(unit_node->as_string(), unit_node->where());
+    unit = parse_unit(unit_node->as_string(), unit_node->where());
     if (!(unit.dim == dim)) {
       fail_at(*unit_node, "expected a unit of " + describe(dim) + ", got '" +
                               unit_node->as_string() + "' (" + describe(unit.dim) + ")");
     }
-    factor = unit.factor_to_si;
   }
   Column out;
   for (const ConfigNode& item : list.items()) {
     if (!item.is_scalar()) {
       fail_at(item, "expected " + describe(dim) + ", got a list or map");
     }
-    out.values_si.push_back(unit_node != nullptr ? item.as_double() * factor : item.quantity(dim));
+    if (unit_node != nullptr) {
+      const std::string written = item.as_string() + " " + unit_node->as_string();
+      out.values_si.push_back(in_unit_si(item.as_double(), unit, written, item.where()));
+      out.units.push_back(unit_node->as_string());
+    } else {
+      out.values_si.push_back(item.quantity(dim));
+      out.units.push_back(unit_text(item.as_string(), item.where()));
+    }
     out.where.push_back(item.where());
   }
   if (out.values_si.empty()) {
@@ -115,6 +121,40 @@ void require_strictly_increasing(const Column& column, std::string_view what) {
   }
 }
 
+void require_in_range(const Column& column, const Range& range) {
+  for (std::size_t i = 0; i < column.values_si.size(); ++i) {
+    if (range.contains(column.values_si[i])) {
+      continue;
+    }
+    const std::string& unit = column.units[i];
+    const double factor = unit.empty() ? 1.0 : parse_unit(unit).factor_to_si;
+    const std::string written = fmt::format("{:g}{}{}", column.values_si[i] / factor,
+                                            unit.empty() ? "" : " ", unit);
+    throw InputError(column.where[i], fmt::format("expected {} {}, got '{}' (entry {})",
+                                                  range.what, range_text(range, unit), written,
+                                                  i + 1));
+  }
+}
+
+namespace {
+
+/// A column of a CSV table as a Column (values, the row locations, the header's unit).
+Column csv_column(const CsvTable& csv, const ColumnSpec& spec, const ConfigNode& file) {
+  const std::span<const double> values = csv.values(spec.name, spec.dim);
+  Column c;
+  c.values_si.assign(values.begin(), values.end());
+  for (std::size_t row = 0; row < values.size(); ++row) {
+    c.where.push_back(SourceLocation{csv.file(), csv.line(row), std::string(spec.name)});
+    c.units.push_back(csv.column(spec.name).unit);
+  }
+  if (c.values_si.empty()) {
+    fail_at(file, "the table has no rows");
+  }
+  return c;
+}
+
+}  // namespace
+
 std::vector<Column> read_columns(const ConfigNode& node, std::span<const ColumnSpec> specs) {
   if (!node.is_map()) {
     fail_at(node, "expected a table: a map of columns, or {file: table.csv}");
@@ -123,16 +163,8 @@ std::vector<Column> read_columns(const ConfigNode& node, std::span<const ColumnS
   if (const ConfigNode* file = node.find("file")) {
     const CsvTable csv = load_csv(file->as_path());
     for (const ColumnSpec& spec : specs) {
-      const std::span<const double> values = csv.values(spec.name, spec.dim);
-      Column c;
-      c.values_si.assign(values.begin(), values.end());
-      for (std::size_t row = 0; row < values.size(); ++row) {
-        c.where.push_back(SourceLocation{csv.file(), csv.line(row), std::string(spec.name)});
-      }
-      if (c.values_si.empty()) {
-        fail_at(*file, "the table has no rows");
-      }
-      out.push_back(std::move(c));
+      out.push_back(csv_column(csv, spec, *file));
+      if (spec.range != nullptr) require_in_range(out.back(), *spec.range);
     }
     return out;
   }
@@ -145,6 +177,7 @@ std::vector<Column> read_columns(const ConfigNode& node, std::span<const ColumnS
                                   out.back().values_si.size(), specs.front().name,
                                   out.front().values_si.size()));
     }
+    if (spec.range != nullptr) require_in_range(out.back(), *spec.range);
   }
   return out;
 }

@@ -12,6 +12,7 @@
 
 #include "simspace/core/error.hpp"
 #include "simspace/io/config_node.hpp"
+#include "simspace/io/input_ranges.hpp"
 #include "simspace/io/quantity.hpp"
 #include "simspace/math/interp/method.hpp"
 #include "simspace/math/interp/table.hpp"
@@ -23,6 +24,7 @@ namespace simspace::io {
 struct Column {
   std::vector<double> values_si;      ///< converted values
   std::vector<SourceLocation> where;  ///< one location per value
+  std::vector<std::string> units;     ///< the unit each value was written in ("" for SI)
 };
 
 /// A list of quantities of dimension `dim`, in one of the two forms of the format:
@@ -36,16 +38,22 @@ Column read_quantity_list(const ConfigNode& node, const Dimension& dim);
 /// saying that `what` must be strictly increasing.
 void require_strictly_increasing(const Column& column, std::string_view what);
 
+/// Throws InputError at the first entry of `column` outside `range`, naming the value in the
+/// unit it was written in and the range in that unit.
+void require_in_range(const Column& column, const Range& range);
+
 /// A named column of a table and the dimension of its values.
 struct ColumnSpec {
-  std::string_view name;  ///< key in the mission file, column name in a CSV file
-  Dimension dim;          ///< dimension of the values
+  std::string_view name;          ///< key in the mission file, column name in a CSV file
+  Dimension dim;                  ///< dimension of the values
+  const Range* range = nullptr;   ///< the accepted values (input_ranges.hpp), if limited
 };
 
 /// Columns of a table, read either inline (`{time: [...], thrust: [...]}`, each a list with
 /// units) or from a CSV file (`{file: curve.csv}`, columns named as `specs` with their units in
-/// the header, docs/units.md). All columns must have the same length (>= 1). Only the keys of
-/// the specs and `file` are read; the caller reads the rest (method, extrapolation).
+/// the header, docs/units.md). All columns must have the same length (>= 1), and each value must
+/// be inside its spec's range. Only the keys of the specs and `file` are read; the caller reads
+/// the rest (method, extrapolation).
 std::vector<Column> read_columns(const ConfigNode& node, std::span<const ColumnSpec> specs);
 
 /// The interpolation method under `key` of `parent` (a name of interp::method_from_name), or

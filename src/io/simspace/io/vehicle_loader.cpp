@@ -24,7 +24,8 @@ std::pair<double, double> read_misalignment(const ConfigNode& motor) {
   if (node == nullptr) {
     return {0.0, 0.0};
   }
-  return {node->quantity_or("xi", Dim::angle, 0.0), node->quantity_or("eta", Dim::angle, 0.0)};
+  return {read_in_or(*node, "xi", ranges::k_misalignment_xi, 0.0),
+          read_in_or(*node, "eta", ranges::k_misalignment_eta, 0.0)};
 }
 
 vehicle::SolidMotorConfig read_solid(const ConfigNode& m, std::string name,
@@ -32,52 +33,54 @@ vehicle::SolidMotorConfig read_solid(const ConfigNode& m, std::string name,
   vehicle::SolidMotorConfig c{
       .name = name,
       .thrust_N_vs_time_s = read_table1d(
-          m.at("thrust_curve", "a thrust curve {time, thrust}"), ColumnSpec{"time", Dim::time},
-          ColumnSpec{"thrust", Dim::force}, name + ".thrust_curve", interp::Extrapolation::clamp),
+          m.at("thrust_curve", "a thrust curve {time, thrust}"),
+          ColumnSpec{"time", Dim::time, &ranges::k_time_since_ignition},
+          ColumnSpec{"thrust", Dim::force, &ranges::k_thrust}, name + ".thrust_curve",
+          interp::Extrapolation::clamp),
   };
-  c.design_pressure_pa = read_non_negative_or(m, "design_pressure", Dim::pressure, 0.0);
-  c.nozzle_exit_area_m2 = read_non_negative_or(m, "nozzle_exit_area", Dim::area, 0.0);
+  c.design_pressure_pa = read_in_or(m, "design_pressure", ranges::k_design_pressure, 0.0);
+  c.nozzle_exit_area_m2 = read_in_or(m, "nozzle_exit_area", ranges::k_nozzle_exit_area, 0.0);
   if (m.has("propellant_mass") || default_propellant_kg == nullptr) {
-    c.propellant_mass_kg = read_non_negative(m, "propellant_mass", Dim::mass, false);
+    c.propellant_mass_kg = read_in(m, "propellant_mass", ranges::k_propellant_mass);
   } else {
     c.propellant_mass_kg = *default_propellant_kg;
   }
   std::tie(c.misalignment_xi_rad, c.misalignment_eta_rad) = read_misalignment(m);
-  c.thrust_point_body_m = read_vec3_or_zero(m, "thrust_point", k_xyz, Dim::length);
+  c.thrust_point_body_m = read_vec3_in_or_zero(m, "thrust_point", k_xyz, ranges::k_body_station);
   return c;
 }
 
 vehicle::LiquidMotorConfig read_liquid(const ConfigNode& m, std::string name) {
   vehicle::LiquidMotorConfig c;
   c.name = name;
-  c.isp_gravity_m_s2 =
-      read_non_negative_or(m, "isp_gravity", Dim::acceleration, constants::k_g0_m_s2, false);
+  c.isp_gravity_m_s2 = read_in_or(m, "isp_gravity", ranges::k_isp_gravity, constants::k_g0_m_s2);
   if (const ConfigNode* dml = m.find("dave_ml")) {
     if (m.has("vacuum_thrust") || m.has("vacuum_isp")) {
       fail_at(*dml, "give either dave_ml or vacuum_thrust and vacuum_isp, not both");
     }
     read_dave_ml_thrust(*dml, c);
   } else {
-    c.vacuum_thrust_N = read_non_negative(m, "vacuum_thrust", Dim::force, false);
-    c.vacuum_isp_s = read_non_negative(m, "vacuum_isp", Dim::time, false);
+    c.vacuum_thrust_N = read_in(m, "vacuum_thrust", ranges::k_positive_thrust);
+    c.vacuum_isp_s = read_in(m, "vacuum_isp", ranges::k_isp);
   }
   if (m.has("sea_level_thrust")) {
-    c.sea_level_thrust_N = read_non_negative(m, "sea_level_thrust", Dim::force, false);
+    c.sea_level_thrust_N = read_in(m, "sea_level_thrust", ranges::k_positive_thrust);
   }
   if (m.has("sea_level_isp")) {
-    c.sea_level_isp_s = read_non_negative(m, "sea_level_isp", Dim::time, false);
+    c.sea_level_isp_s = read_in(m, "sea_level_isp", ranges::k_isp);
   }
-  c.nozzle_exit_area_m2 = read_non_negative_or(m, "nozzle_exit_area", Dim::area, 0.0);
-  c.sea_level_pressure_pa =
-      read_non_negative_or(m, "sea_level_pressure", Dim::pressure, constants::us76::k_p0_pa, false);
+  c.nozzle_exit_area_m2 = read_in_or(m, "nozzle_exit_area", ranges::k_nozzle_exit_area, 0.0);
+  c.sea_level_pressure_pa = read_in_or(m, "sea_level_pressure", ranges::k_reference_pressure,
+                                       constants::us76::k_p0_pa);
   if (const ConfigNode* throttle = m.find("throttle")) {
-    c.throttle_vs_time_s = read_table1d(*throttle, ColumnSpec{"time", Dim::time},
-                                        ColumnSpec{"value", Dim::dimensionless}, name + ".throttle",
-                                        interp::Extrapolation::clamp);
+    c.throttle_vs_time_s = read_table1d(
+        *throttle, ColumnSpec{"time", Dim::time, &ranges::k_time_since_ignition},
+        ColumnSpec{"value", Dim::dimensionless, &ranges::k_throttle}, name + ".throttle",
+        interp::Extrapolation::clamp);
   }
   c.tank = m.get_or("tank", "");
   std::tie(c.misalignment_xi_rad, c.misalignment_eta_rad) = read_misalignment(m);
-  c.thrust_point_body_m = read_vec3_or_zero(m, "thrust_point", k_xyz, Dim::length);
+  c.thrust_point_body_m = read_vec3_in_or_zero(m, "thrust_point", k_xyz, ranges::k_body_station);
   return c;
 }
 
@@ -96,7 +99,7 @@ vehicle::StageMassTable read_mass_table(const ConfigNode& node, const std::strin
             "expected a mass table {consumed: [...], cg_x: [...], ..., ixx: [...], ...} "
             "or {file: table.csv}");
   }
-  std::vector<ColumnSpec> specs{ColumnSpec{"consumed", Dim::mass}};
+  std::vector<ColumnSpec> specs{ColumnSpec{"consumed", Dim::mass, &ranges::k_consumed}};
   std::array<int, 9> column_of{};
   for (std::size_t k = 0; k < k_names.size(); ++k) {
     if (k_optional[k] && !node.has("file") && !node.has(k_names[k])) {
@@ -104,7 +107,9 @@ vehicle::StageMassTable read_mass_table(const ConfigNode& node, const std::strin
       continue;
     }
     column_of[k] = static_cast<int>(specs.size());
-    specs.push_back(ColumnSpec{k_names[k], k < 3 ? Dim::length : Dim::inertia});
+    const Range* range = k < 3 ? &ranges::k_body_station
+                               : (k < 6 ? &ranges::k_moment_of_inertia : nullptr);
+    specs.push_back(ColumnSpec{k_names[k], k < 3 ? Dim::length : Dim::inertia, range});
   }
   std::vector<Column> columns = read_columns(node, specs);
   require_strictly_increasing(columns[0], "consumed");
@@ -195,10 +200,11 @@ std::shared_ptr<const vehicle::AeroModel> read_aero(const ConfigNode& a) {
   if (type == "body_axis") {
     vehicle::BodyAxisAeroConfig cfg;
     cfg.name = name;
-    cfg.reference_area_m2 = read_non_negative(a, "reference_area", Dim::area, false);
-    cfg.span_m = read_non_negative(a, "span", Dim::length, false);
-    cfg.chord_m = read_non_negative(a, "chord", Dim::length, false);
-    cfg.moment_reference_body_m = read_vec3_or_zero(a, "moment_reference", k_xyz, Dim::length);
+    cfg.reference_area_m2 = read_in(a, "reference_area", ranges::k_reference_area);
+    cfg.span_m = read_in(a, "span", ranges::k_reference_length);
+    cfg.chord_m = read_in(a, "chord", ranges::k_reference_length);
+    cfg.moment_reference_body_m =
+        read_vec3_in_or_zero(a, "moment_reference", k_xyz, ranges::k_body_station);
     cfg.lift = c("lift");
     cfg.drag = c("drag");
     cfg.side_force = c("side_force");
@@ -214,8 +220,8 @@ std::shared_ptr<const vehicle::AeroModel> read_aero(const ConfigNode& a) {
   }
   vehicle::RocketAeroConfig cfg;
   cfg.name = name;
-  cfg.reference_area_m2 = read_non_negative(a, "reference_area", Dim::area, false);
-  cfg.reference_diameter_m = read_non_negative(a, "reference_diameter", Dim::length, false);
+  cfg.reference_area_m2 = read_in(a, "reference_area", ranges::k_reference_area);
+  cfg.reference_diameter_m = read_in(a, "reference_diameter", ranges::k_reference_length);
   cfg.axial_force = c("axial_force");
   cfg.normal_force_slope_per_rad = c("normal_force_slope", k_per_rad);
   cfg.cp_station_body_m = c("cp_station", Dim::length);
@@ -256,14 +262,17 @@ vehicle::MassProperties read_mass_properties(const ConfigNode& node) {
     return read_dave_ml_part(*dml);
   }
   vehicle::MassProperties props;
-  props.mass_kg = read_non_negative(node, "mass", Dim::mass);
-  props.cg_body_m = read_vec3_or_zero(node, "cg", k_xyz, Dim::length);
+  props.mass_kg = read_in(node, "mass", ranges::k_part_mass);
+  props.cg_body_m = read_vec3_in_or_zero(node, "cg", k_xyz, ranges::k_body_station);
   if (const ConfigNode* inertia = node.find("inertia")) {
-    const auto get = [&](std::string_view key) {
+    const auto moment = [&](std::string_view key) {
+      return read_in_or(*inertia, key, ranges::k_moment_of_inertia, 0.0);
+    };
+    const auto product = [&](std::string_view key) {
       return inertia->quantity_or(key, Dim::inertia, 0.0);
     };
-    const double xx = get("xx"), yy = get("yy"), zz = get("zz");
-    const double xy = get("xy"), xz = get("xz"), yz = get("yz");
+    const double xx = moment("xx"), yy = moment("yy"), zz = moment("zz");
+    const double xy = product("xy"), xz = product("xz"), yz = product("yz");
     props.inertia_cg_body_kg_m2 << xx, xy, xz, xy, yy, yz, xz, yz, zz;
   }
   located(node, [&] {
