@@ -47,7 +47,8 @@ fs::path write_model(const std::string& name, const std::string& text) {
 std::string mission(const fs::path& model, const std::string& inputs) {
   return "name: dml\nlaunch:\n  site: {latitude: 0 deg, longitude: 0 deg, altitude: 0 m}\n"
          "environment:\n  gravity: j2\n  atmosphere: none\n"
-         "vehicle:\n  stages:\n    - name: s1\n      dry: {mass: 100 kg}\n"
+         "vehicle:\n  stages:\n    - name: s1\n"
+         "      dry: {mass: 100 kg, inertia: {xx: 10 kg*m^2, yy: 10 kg*m^2, zz: 10 kg*m^2}}\n"
          "  aerodynamics:\n    - name: body\n      dave_ml:\n        file: " +
          model.string() + "\n        inputs: " + inputs +
          "\n        outputs: {lift: CL, drag: 0, side_force: 0, roll: 0, pitch: 0, yaw: 0,"

@@ -14,6 +14,7 @@
 #include "simspace/core/constants.hpp"
 #include "simspace/io/config_loader.hpp"
 #include "simspace/io/environment_loader.hpp"
+#include "simspace/io/flight_mass_check.hpp"
 #include "simspace/io/guidance_loader.hpp"
 #include "simspace/io/loader_support.hpp"
 #include "simspace/io/vehicle_loader.hpp"
@@ -367,6 +368,7 @@ MissionBuild build_mission_parts(const ConfigNode& root, SharedModels* shared) {
     }
   }
   check_end_variables(m, phases);
+  check_flight_mass(*m, root);
   root.require_all_used();
   build.mission = std::move(m);
   return build;

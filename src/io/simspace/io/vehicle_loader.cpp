@@ -275,7 +275,8 @@ vehicle::MassProperties read_mass_properties(const ConfigNode& node) {
     const double xy = product("xy"), xz = product("xz"), yz = product("yz");
     props.inertia_cg_body_kg_m2 << xx, xy, xz, xy, yy, yz, xz, yz, zz;
   }
-  located(node, [&] {
+  const ConfigNode* inertia = node.find("inertia");
+  located(inertia != nullptr ? *inertia : node, [&] {
     vehicle::require_valid(props, node.where().key);
     return 0;
   });

@@ -1,5 +1,8 @@
 #include "simspace/vehicle/mass_properties.hpp"
 
+#include <fmt/format.h>
+
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -113,7 +116,13 @@ void require_valid(const MassProperties& props, std::string_view key) {
     throw InputError(k, "cg_body_m must be finite");
   }
   if (const char* problem = inertia_problem(props.inertia_cg_body_kg_m2, 1e-9)) {
-    throw InputError(k, std::string(problem) + " (inertia_cg_body_kg_m2)");
+    const Mat3& i = props.inertia_cg_body_kg_m2;
+    const Vec3 principal = i.allFinite()
+                               ? Vec3(Eigen::SelfAdjointEigenSolver<Mat3>(
+                                          i, Eigen::EigenvaluesOnly).eigenvalues())
+                               : Vec3::Constant(std::nan(""));
+    throw InputError(k, fmt::format("{} (principal moments {:g}, {:g}, {:g} kg m^2)", problem,
+                                    principal(0), principal(1), principal(2)));
   }
 }
 
