@@ -19,8 +19,10 @@
 #include "simspace/dynamics/mass_properties_block.hpp"
 #include "simspace/dynamics/propulsion_block.hpp"
 #include "simspace/dynamics/wind_block.hpp"
+#include "simspace/env/atmosphere.hpp"
 #include "simspace/math/frames.hpp"
 #include "simspace/math/rotations.hpp"
+#include "simspace/sim/flight_diagnosis.hpp"
 
 namespace simspace::sim {
 
@@ -145,7 +147,15 @@ void FlightSystem::evaluate(double t, const VecX& x) {
   if (memo_valid_ && t == memo_t_s_ && version == memo_version_ && x == memo_x_) return;
   memo_valid_ = false;  // stays so if the sequence throws part-way
   load(t, x);
-  phase_->sequence().run(t, ws_);
+  try {
+    phase_->sequence().run(t, ws_);
+  } catch (const NumericalError&) {
+    diagnose(t, x);
+    throw;
+  } catch (const env::OutOfRange&) {
+    diagnose(t, x);
+    throw;
+  }
   const std::span<const double> values = ws_.values();
   for (std::size_t i = derivatives_offset_; i < values.size(); ++i) {
     if (!std::isfinite(values[i])) [[unlikely]] {
@@ -169,22 +179,91 @@ void FlightSystem::check_finite(double t_s) const {
   if (!finite) report_non_finite(t_s);
 }
 
-void FlightSystem::report_non_finite(double t_s) const {
+std::string FlightSystem::describe(const Block& block) const {
+  const DiscreteState& ds = ws_.discrete();
+  const std::string keys = block_input_keys(model_.mission(), ds.phase(), ds, block.name());
+  return keys.empty() ? fmt::format("block '{}'", block.name())
+                      : fmt::format("block '{}' (configured by {})", block.name(), keys);
+}
+
+void FlightSystem::require_finite_outputs(const Block& block, double t_s) const {
   const VariableRegistry& reg = model_.registry();
-  for (const Block* block : phase_->sequence().blocks()) {
-    for (VarId id : block->writes()) {
-      if (reg.may_be_undefined(id)) continue;
-      const auto values = ws_.view(id);
-      for (std::size_t i = 0; i < values.size(); ++i) {
-        if (std::isfinite(values[i])) continue;
-        throw NumericalError(fmt::format(
-            "non-finite value {} in flight variable '{}'{} written by block '{}' at t = {} s",
-            values[i], reg.name(id), values.size() > 1 ? fmt::format("[{}]", i) : "",
-            block->name(), t_s));
-      }
+  for (VarId id : block.writes()) {
+    if (reg.may_be_undefined(id)) continue;
+    const auto values = ws_.view(id);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (std::isfinite(values[i])) continue;
+      throw NumericalError(fmt::format(
+          "non-finite value {} in flight variable '{}'{} written by {} from finite inputs at "
+          "t = {} s",
+          values[i], reg.name(id), values.size() > 1 ? fmt::format("[{}]", i) : "",
+          describe(block), t_s));
     }
   }
+}
+
+void FlightSystem::report_non_finite(double t_s) const {
+  for (const Block* block : phase_->sequence().blocks()) require_finite_outputs(*block, t_s);
   throw NumericalError(fmt::format("non-finite value in the flight variables at t = {} s", t_s));
+}
+
+void FlightSystem::diagnose(double t_s, const VecX& x) {
+  const VariableRegistry& reg = model_.registry();
+  for (const StateSlot& s : model_.slots()) {
+    for (std::size_t i = 0; i < reg.size(s.state); ++i) {
+      const double v = x[s.offset + static_cast<int>(i)];
+      if (std::isfinite(v)) continue;
+      throw NumericalError(fmt::format(
+          "non-finite state {} in '{}'[{}] at t = {} s: the integrator's last step overflowed",
+          v, reg.name(s.state), i, t_s));
+    }
+  }
+  load(t_s, x);
+  for (const Block* block : phase_->sequence().blocks()) {
+    try {
+      block->evaluate(t_s, ws_);
+    } catch (const NumericalError& e) {
+      report_failed_block(*block, e.what(), t_s);
+    } catch (const env::OutOfRange& e) {
+      report_failed_block(*block, e.what(), t_s);
+    }
+    require_finite_outputs(*block, t_s);
+  }
+}
+
+const Block* FlightSystem::origin(const Block& block, VarId& var) const {
+  for (VarId id : block.reads()) {
+    const auto values = ws_.view(id);
+    if (std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); })) {
+      continue;
+    }
+    for (const Block* writer : phase_->sequence().blocks()) {
+      const auto& writes = writer->writes();
+      if (writer == &block || std::find(writes.begin(), writes.end(), id) == writes.end()) {
+        continue;
+      }
+      var = id;
+      const Block* deeper = origin(*writer, var);
+      if (deeper == nullptr) var = id;
+      return deeper != nullptr ? deeper : writer;
+    }
+  }
+  return nullptr;
+}
+
+void FlightSystem::report_failed_block(const Block& block, const char* what, double t_s) const {
+  VarId var;
+  const Block* source = origin(block, var);
+  if (source == nullptr) {
+    throw NumericalError(fmt::format("{}, in {} at t = {} s", what, describe(block), t_s));
+  }
+  const auto values = ws_.view(var);
+  const double bad = *std::find_if(values.begin(), values.end(),
+                                   [](double v) { return !std::isfinite(v); });
+  throw NumericalError(fmt::format(
+      "non-finite value {} in flight variable '{}' written by {} from finite inputs at t = {} s; "
+      "it reached block '{}', which failed: {}",
+      bad, model_.registry().name(var), describe(*source), t_s, block.name(), what));
 }
 
 void FlightSystem::derivatives(double t, const VecX& x, VecX& dxdt) {

@@ -107,14 +107,33 @@ class FlightSystem final : public ode::System {
   /// Checks every variable the current phase's blocks wrote at the last evaluation (those not
   /// marked VariableRegistry::allow_undefined) and throws NumericalError naming the first
   /// non-finite one, the block that wrote it (the first in evaluation order: its inputs were
-  /// finite) and the time `t_s`. evaluate checks the derivatives on every call and calls this
-  /// when one is not finite; the trajectory calls it at every output row.
+  /// finite), the mission keys that configure that block (flight_diagnosis.hpp) and the time
+  /// `t_s`. evaluate checks the derivatives on every call and calls this when one is not
+  /// finite; the trajectory calls it at every output row.
   void check_finite(double t_s) const;
 
  private:
   void load(double t, const VecX& x);
   /// The slow path of check_finite: finds and reports the first non-finite value.
   [[noreturn]] void report_non_finite(double t_s) const;
+  /// The slow path of a block that threw (a NaN reaching a model that checks its inputs, a
+  /// table out of range): runs the evaluation at (t, x) again block by block, checking each
+  /// block's outputs as soon as it has run, and throws NumericalError at the first non-finite
+  /// state or output, or at the first block that throws (its message, with the block and its
+  /// keys). Returns only if nothing fails the second time.
+  void diagnose(double t_s, const VecX& x);
+  /// `block` threw `what` in diagnose: throws NumericalError naming the block, and, if one of
+  /// its inputs is not finite (a NaN that reached a model checking its inputs), where that
+  /// value came from: the block that wrote it from finite inputs (origin).
+  [[noreturn]] void report_failed_block(const Block& block, const char* what, double t_s) const;
+  /// The first block, following the writers of the non-finite reads of `block` back, that wrote
+  /// a non-finite value from finite inputs; sets `var` to that value's variable. Null when the
+  /// reads of `block` are finite (or come from the state).
+  const Block* origin(const Block& block, VarId& var) const;
+  /// Throws NumericalError if a variable `block` writes is not finite (report_non_finite).
+  void require_finite_outputs(const Block& block, double t_s) const;
+  /// "block 'atmosphere' (configured by environment.atmosphere (us76))".
+  std::string describe(const Block& block) const;
   const FlightModel& model_;
   Workspace ws_;
   std::size_t derivatives_offset_;  // first workspace slot of the derivatives (to the end)
