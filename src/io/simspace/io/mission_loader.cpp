@@ -315,6 +315,44 @@ void check_end_variables(const std::shared_ptr<sim::MissionConfig>& mission,
   }
 }
 
+/// Where the keys that configure the flight's models were written
+/// (sim::MissionConfig::input_locations). After require_all_used: reading them here hides
+/// nothing.
+void record_input_locations(const ConfigNode& root, sim::MissionConfig& m) {
+  auto& at = m.input_locations;
+  const auto record = [&](const ConfigNode* node, const std::string& key) {
+    if (node != nullptr) at[key] = node->where();
+  };
+  if (const ConfigNode* env = root.find("environment")) {
+    for (const char* key : {"earth", "rotation_rate", "gravity", "atmosphere", "wind"}) {
+      record(env->find(key), std::string("environment.") + key);
+    }
+  }
+  const ConfigNode& vehicle = root.at("vehicle");
+  const ConfigNode& stages = vehicle.at("stages");
+  for (std::size_t s = 0; s < stages.size(); ++s) {
+    const ConfigNode* motors = stages.element(s).find("motors");
+    for (std::size_t j = 0; motors != nullptr && j < motors->size(); ++j) {
+      record(&motors->element(j), fmt::format("vehicle.stages[{}].motors[{}]", s, j));
+    }
+  }
+  if (const ConfigNode* aero = vehicle.find("aerodynamics")) {
+    for (const ConfigNode& a : aero->items()) {
+      if (a.has("name")) record(&a, "vehicle.aerodynamics." + a.at("name").as_string());
+    }
+  }
+  const ConfigNode* defaults = root.find("phase_defaults");
+  const ConfigNode& phases = root.at("phases");
+  for (std::size_t p = 0; p < phases.size(); ++p) {
+    const ConfigNode& phase = phases.element(p);
+    for (const char* key : {"aerodynamics", "guidance", "control", "jet_damping"}) {
+      const ConfigNode* own = phase.find(key);
+      record(own != nullptr ? own : (defaults != nullptr ? defaults->find(key) : nullptr),
+             fmt::format("phases[{}].{}", p, key));
+    }
+  }
+}
+
 }  // namespace
 
 std::shared_ptr<sim::MissionConfig> load_mission(const std::filesystem::path& file,
@@ -370,6 +408,7 @@ MissionBuild build_mission_parts(const ConfigNode& root, SharedModels* shared) {
   check_end_variables(m, phases);
   check_flight_mass(*m, root);
   root.require_all_used();
+  record_input_locations(root, *m);
   build.mission = std::move(m);
   return build;
 }

@@ -16,7 +16,8 @@ namespace simspace::sim {
 
 /// The keys of the mission file that configure block `block_name` in phase `phase_index`
 /// with discrete state `ds` (the motors burning): "environment.atmosphere (us76)",
-/// "phases[2].aerodynamics (model 'body')", "vehicle.stages[0].motors[0] (motor1)"; "" for
+/// "phases[2].aerodynamics at mission.yaml:40", "vehicle.stages[0].motors[0] (motor1)", with the
+/// file and line of each key when MissionConfig::input_locations has them; "" for
 /// the blocks that only combine the others' outputs.
 std::string block_input_keys(const MissionConfig& mission, std::size_t phase_index,
                              const flow::DiscreteState& ds, std::string_view block_name);

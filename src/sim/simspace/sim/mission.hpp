@@ -4,10 +4,12 @@
 /// Built by io from a mission file, or directly in code; run by sim::run_mission.
 
 #include <limits>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "simspace/core/error.hpp"
 #include "simspace/env/atmosphere.hpp"
 #include "simspace/env/gravity.hpp"
 #include "simspace/env/wind.hpp"
@@ -130,6 +132,12 @@ struct MissionConfig {
   InitialStateConfig initial;
   SimulationConfig simulation;
   std::vector<PhaseConfig> phases;
+  /// Where the keys that configure the flight's models were written (file, line), by key path:
+  /// "environment.atmosphere", "phases[1].guidance", "vehicle.stages[0].motors[1]", and
+  /// "vehicle.aerodynamics.<name>" for the aerodynamic model called <name>. Filled by the
+  /// mission reader, for run-time reports (flight_diagnosis.hpp); empty for missions built in
+  /// code. Keys left at their defaults have no entry.
+  std::map<std::string, SourceLocation> input_locations;
 };
 
 }  // namespace simspace::sim
