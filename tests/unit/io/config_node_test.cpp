@@ -200,7 +200,8 @@ TEST(ConfigNode, BlocksNobodyOpenedAreReportedOnce) {
 }
 
 TEST(ConfigNode, RequireAllUsedNamesTheFirstTypo) {
-  const ConfigNode root = parse_config("launch:\n  azimuth: 3 deg\n  azimth: 4\n  elev: 1\n", "t.yaml");
+  const ConfigNode root =
+      parse_config("launch:\n  azimuth: 3 deg\n  azimth: 4\n  elev: 1\n", "t.yaml");
   root.at("launch").quantity("azimuth", Dim::angle);
   const InputError e = error_from([&] { root.require_all_used(); });
   EXPECT_EQ(e.where().file, "t.yaml");

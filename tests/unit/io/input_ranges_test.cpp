@@ -126,13 +126,15 @@ INSTANTIATE_TEST_SUITE_P(
                 "vehicle.stages[0].motors[0].thrust_curve.thrust[1]",
                 "expected a thrust >= 0 kN, got '-3 kN' (entry 2)"},
         BadLine{21, "        - {name: m2, type: liquid, vacuum_thrust: 1 kN, vacuum_isp: 0 s}",
-                "vehicle.stages[1].motors[0].vacuum_isp", "a specific impulse within (0 s, 100000 s]"},
+                "vehicle.stages[1].motors[0].vacuum_isp",
+                "a specific impulse within (0 s, 100000 s]"},
         BadLine{21,
                 "        - {name: m2, type: liquid, vacuum_thrust: 1 kN, vacuum_isp: 300 s, "
                 "throttle: {time: [0 s, 9 s], value: [1, 5]}}",
                 "vehicle.stages[1].motors[0].throttle.value[1]",
                 "a throttle setting within [0, 1], got '5' (entry 2)"},
-        BadLine{23, "    - {name: ball, type: body_axis, reference_area: 0 m^2, span: 1 m, chord: 1 m}",
+        BadLine{23,
+                "    - {name: ball, type: body_axis, reference_area: 0 m^2, span: 1 m, chord: 1 m}",
                 "vehicle.aerodynamics[0].reference_area", "within (0 m^2, 10000 m^2]"},
         BadLine{26, "  integrator: {method: rk4, step: -0.01 s}", "simulation.integrator.step",
                 "an integration step within (0 s, 10000 s]"},
@@ -215,8 +217,8 @@ TEST(FlightMass, A6DofVehicleOfPointMassesIsRefusedAndFliesIn3Dof) {
 }
 
 TEST(FlightMass, ANonPhysicalPartIsReportedAtItsInertiaWithItsPrincipalMoments) {
-  const InputError e = error_of(
-      with_line(11, "      dry: {mass: 100 kg, inertia: {xx: 100 kg*m^2, yy: 10 kg*m^2, zz: 10 kg*m^2}}"));
+  const InputError e = error_of(with_line(
+      11, "      dry: {mass: 100 kg, inertia: {xx: 100 kg*m^2, yy: 10 kg*m^2, zz: 10 kg*m^2}}"));
   EXPECT_EQ(e.where().key, "vehicle.stages[0].dry.inertia") << e.what();
   EXPECT_NE(e.message().find("triangle inequality"), std::string::npos) << e.what();
   EXPECT_NE(e.message().find("principal moments 10, 10, 100 kg m^2"), std::string::npos)

@@ -45,8 +45,8 @@ sim::RunResult fly(std::shared_ptr<const sim::MissionConfig> mission) {
 std::shared_ptr<sim::MissionConfig> built_with(ConfigNode tree, const std::string& key,
                                                double value_si, const char* si_unit) {
   node_at_path(tree, key, SourceLocation{"test", 0, key})
-      .merge(ConfigNode::make_scalar(fmt::format("{:.17g} {}", value_si, si_unit),
-                                     SourceLocation{}));
+      .merge(
+          ConfigNode::make_scalar(fmt::format("{:.17g} {}", value_si, si_unit), SourceLocation{}));
   return build_mission(tree);
 }
 

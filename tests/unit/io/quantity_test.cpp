@@ -160,7 +160,7 @@ TEST(Quantity, EveryDimensionHasALargestMagnitude) {
   EXPECT_EQ(largest_accepted_si(Dim::mass), 1.0e9);
   EXPECT_EQ(largest_accepted_si(Dim::angular_rate), 1.0e3);
   EXPECT_EQ(largest_accepted_si(Dim::mass * Dim::time), 1.0e12);  // no name: the shared bound
-  EXPECT_EQ(parse_quantity("1e7 km", Dim::length), 1.0e10);        // at the bound: accepted
+  EXPECT_EQ(parse_quantity("1e7 km", Dim::length), 1.0e10);       // at the bound: accepted
   try {
     parse_quantity("2e7 km", Dim::length, SourceLocation{"m.yaml", 4, "phases[0].end.altitude"});
     ADD_FAILURE() << "2e10 m was accepted";

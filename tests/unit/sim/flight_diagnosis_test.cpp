@@ -2,6 +2,8 @@
 /// block that wrote it from finite inputs, the mission keys (with their file and line) that
 /// configure that block, the phase and the time; not where a later block trips over it.
 
+#include "simspace/sim/flight_diagnosis.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,7 +14,6 @@
 
 #include "free_space_mission.hpp"
 #include "simspace/env/atmosphere.hpp"
-#include "simspace/sim/flight_diagnosis.hpp"
 #include "simspace/sim/run.hpp"
 #include "simspace/vehicle/aerodynamics.hpp"
 
@@ -105,8 +106,9 @@ TEST(FlightDiagnosis, ANaNThatMakesALaterBlockThrowIsReportedWhereItWasProduced)
 }
 
 TEST(FlightDiagnosis, ANaNOutputIsReportedWithItsBlockVariableKeysAndTime) {
-  const std::string message = failure_of(climb(
-      std::make_shared<env::ExponentialAtmosphere>(1.225, 8500.0), std::make_shared<NanAboveMach>()));
+  const std::string message =
+      failure_of(climb(std::make_shared<env::ExponentialAtmosphere>(1.225, 8500.0),
+                       std::make_shared<NanAboveMach>()));
   expect_contains(message, "phase 'climb'");
   expect_contains(message, "non-finite value nan in flight variable 'aero_force_body_n'[0]");
   expect_contains(message, "written by block 'aerodynamics'");
@@ -118,7 +120,8 @@ TEST(FlightDiagnosis, ANaNOutputIsReportedWithItsBlockVariableKeysAndTime) {
 TEST(FlightDiagnosis, EachBlockNamesTheKeysThatConfigureIt) {
   auto m = climb(std::make_shared<BrokenAtmosphere>(), std::make_shared<NanAboveMach>());
   const flow::DiscreteState ds(*m->vehicle);
-  EXPECT_EQ(block_input_keys(*m, 0, ds, "atmosphere"), "environment.atmosphere at m.yaml:6 (broken)");
+  EXPECT_EQ(block_input_keys(*m, 0, ds, "atmosphere"),
+            "environment.atmosphere at m.yaml:6 (broken)");
   EXPECT_EQ(block_input_keys(*m, 0, ds, "gravity"), "environment.gravity");
   EXPECT_EQ(block_input_keys(*m, 0, ds, "guidance"), "phases[0].guidance");
   EXPECT_EQ(block_input_keys(*m, 0, ds, "air_data"), "");  // computed from the others only

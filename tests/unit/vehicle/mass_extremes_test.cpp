@@ -85,8 +85,8 @@ TEST(MassExtremes, TheWorstCornerIsNotBeatenByAnyLoadBetween) {
 
 TEST(MassExtremes, ADetachedStageAndItsTankAreLeftOut) {
   VehicleConfig c;
-  c.stages.push_back(stage("s1", point(100.0, Vec3(1, 0, 0), Vec3(10, 60, 60)),
-                           point(50.0, Vec3(1, 0, 0))));
+  c.stages.push_back(
+      stage("s1", point(100.0, Vec3(1, 0, 0), Vec3(10, 60, 60)), point(50.0, Vec3(1, 0, 0))));
   c.stages.push_back(stage("s2", point(0.0, Vec3(4, 0, 0)), point(10.0, Vec3(4, 0, 0))));
   const Vehicle v(c);
   AttachedSet upper = v.all_attached();
@@ -99,8 +99,8 @@ TEST(MassExtremes, ADetachedStageAndItsTankAreLeftOut) {
 TEST(MassExtremes, ManyTanksAreSearchedAlongTheEdgesOnly) {
   VehicleConfig c;
   for (int k = 0; k < 13; ++k) {  // 2^13 corners > k_max_mass_corners
-    c.stages.push_back(stage(fmt::format("s{}", k), point(1.0, Vec3(k, 0, 0)),
-                             point(1.0, Vec3(k, 0, 0))));
+    c.stages.push_back(
+        stage(fmt::format("s{}", k), point(1.0, Vec3(k, 0, 0)), point(1.0, Vec3(k, 0, 0))));
   }
   const Vehicle v(c);
   const MassExtremes x = mass_extremes(v, v.all_attached());

@@ -174,10 +174,9 @@ std::shared_ptr<const env::Wind> read_wind(const ConfigNode* node) {
       return std::make_shared<env::LinearShearWind>(alt1, speed1, from1, alt2, speed2, from2);
     });
   }
-  const std::array<ColumnSpec, 3> specs{
-      ColumnSpec{"altitude", Dim::length, &ranges::k_altitude},
-      ColumnSpec{"speed", Dim::speed, &ranges::k_wind_speed},
-      ColumnSpec{"from", Dim::angle, &ranges::k_wind_direction}};
+  const std::array<ColumnSpec, 3> specs{ColumnSpec{"altitude", Dim::length, &ranges::k_altitude},
+                                        ColumnSpec{"speed", Dim::speed, &ranges::k_wind_speed},
+                                        ColumnSpec{"from", Dim::angle, &ranges::k_wind_direction}};
   std::vector<Column> cols = read_columns(p, specs);
   require_strictly_increasing(cols[0], "altitude");
   const interp::Method method = read_method(p, "method", interp::Method::linear);

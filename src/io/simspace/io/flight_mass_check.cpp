@@ -36,9 +36,10 @@ std::string describe_loads(const vehicle::Vehicle& veh, const vehicle::AttachedS
     const double capacity_kg = veh.stage(s).propellant.mass_kg;
     if (!attached.stage(s) || !(capacity_kg > 0.0)) continue;
     const double left = left_kg[s];
-    loads.push_back(left <= 0.0             ? veh.stage(s).name + " empty"
-                    : left >= capacity_kg ? veh.stage(s).name + " full"
-                                          : fmt::format("{} {:g} kg left", veh.stage(s).name, left));
+    loads.push_back(left <= 0.0 ? veh.stage(s).name + " empty"
+                    : left >= capacity_kg
+                        ? veh.stage(s).name + " full"
+                        : fmt::format("{} {:g} kg left", veh.stage(s).name, left));
   }
   return loads.empty() ? std::string("no propellant") : fmt::format("{}", fmt::join(loads, ", "));
 }
@@ -69,17 +70,15 @@ const ConfigNode& culprit(const ConfigNode& root, std::size_t p,
 }
 
 /// The checks of one configuration, first flown in phase `p`.
-void check_configuration(const sim::MissionConfig& mission, const ConfigNode& root,
-                         std::size_t p, const vehicle::AttachedSet& attached) {
+void check_configuration(const sim::MissionConfig& mission, const ConfigNode& root, std::size_t p,
+                         const vehicle::AttachedSet& attached) {
   const vehicle::Vehicle& veh = *mission.vehicle;
   const vehicle::MassExtremes x = vehicle::mass_extremes(veh, attached, k_inertia_rel_tol);
-  const std::string where =
-      fmt::format("in phase '{}' (attached: {}{})", mission.phases[p].name,
-                  attached_names(veh, attached),
-                  mission.phases[p].jettison.empty()
-                      ? ""
-                      : fmt::format("; jettisoned there: {}",
-                                    fmt::join(mission.phases[p].jettison, ", ")));
+  const std::string where = fmt::format(
+      "in phase '{}' (attached: {}{})", mission.phases[p].name, attached_names(veh, attached),
+      mission.phases[p].jettison.empty()
+          ? ""
+          : fmt::format("; jettisoned there: {}", fmt::join(mission.phases[p].jettison, ", ")));
   if (!(x.least_mass_kg > 0.0)) {
     fail_at(culprit(root, p, attached, "mass"),
             fmt::format("the vehicle's mass with its tanks empty is {:g} kg {}: a flight divides "

@@ -115,9 +115,9 @@ std::shared_ptr<const SteeringLaw> read_law(const ModelChoice& c, double azimuth
                           read_in(p, "rate", ranges::k_steering_rate), roll(p)});
     }
     if (c.name == "linear_tangent") {
-      return std::make_shared<LinearTangent>(LinearTangentConfig{
-          azimuth_rad, read_in(p, "a", ranges::k_tangent_a), read_in(p, "b", ranges::k_tangent_b),
-          read_time_origin(p), roll(p)});
+      return std::make_shared<LinearTangent>(
+          LinearTangentConfig{azimuth_rad, read_in(p, "a", ranges::k_tangent_a),
+                              read_in(p, "b", ranges::k_tangent_b), read_time_origin(p), roll(p)});
     }
     if (c.name == "bilinear_tangent") {
       return std::make_shared<BilinearTangent>(BilinearTangentConfig{

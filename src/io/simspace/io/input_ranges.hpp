@@ -23,8 +23,8 @@ struct Range {
   Dimension dim;          ///< its dimension
   double min_si = -std::numeric_limits<double>::infinity();  ///< lower end [SI]
   double max_si = std::numeric_limits<double>::infinity();   ///< upper end [SI]
-  bool min_open = false;  ///< the lower end is excluded (> min)
-  bool max_open = false;  ///< the upper end is excluded (< max)
+  bool min_open = false;                                     ///< the lower end is excluded (> min)
+  bool max_open = false;                                     ///< the upper end is excluded (< max)
 
   /// Whether `value_si` is inside (NaN never is).
   constexpr bool contains(double value_si) const {
@@ -38,7 +38,7 @@ namespace ranges {
 
 inline constexpr double k_inf = std::numeric_limits<double>::infinity();
 inline constexpr double k_deg = constants::k_deg;
-inline constexpr Dimension k_gain_dim = Dim::moment / Dim::angle;                 // N m / rad
+inline constexpr Dimension k_gain_dim = Dim::moment / Dim::angle;                      // N m / rad
 inline constexpr Dimension k_damping_gain_dim = Dim::moment * Dim::time / Dim::angle;  // N m s/rad
 
 /// [lo, hi] of dimension `dim`.
@@ -63,35 +63,31 @@ inline constexpr Range k_latitude = magnitude("a geodetic latitude", Dim::angle,
 /// Taken as written, not normalised: -80 deg and 280 deg are the same meridian.
 inline constexpr Range k_longitude = magnitude("a longitude", Dim::angle, 360.0 * k_deg);
 /// A launch site or tracking station: from below the Dead Sea to the edge of space.
-inline constexpr Range k_site_altitude =
-    closed("a site altitude", Dim::length, -1.0e3, 100.0e3);
+inline constexpr Range k_site_altitude = closed("a site altitude", Dim::length, -1.0e3, 100.0e3);
 /// Altitudes of flight: initial positions, end conditions, profile tables (to the Moon's
 /// distance and beyond, 1e6 km).
 inline constexpr Range k_altitude = closed("an altitude", Dim::length, -10.0e3, 1.0e9);
 inline constexpr Range k_azimuth = magnitude("an azimuth", Dim::angle, 360.0 * k_deg);
 /// One Euler angle of an attitude (yaw, pitch, roll), an angle of a steering law.
-inline constexpr Range k_attitude_angle =
-    magnitude("an attitude angle", Dim::angle, 360.0 * k_deg);
+inline constexpr Range k_attitude_angle = magnitude("an attitude angle", Dim::angle, 360.0 * k_deg);
 /// An angle of an Euler-angle table, which may run past a full turn to avoid a jump.
 inline constexpr Range k_table_angle =
     magnitude("an attitude table angle", Dim::angle, 720.0 * k_deg);
 /// A velocity component (escape speed is 1.1e4 m/s).
 inline constexpr Range k_velocity = magnitude("a velocity component", Dim::speed, 1.0e5);
 /// A body rate (p, q, r) or a spin: 27.8 rev/s.
-inline constexpr Range k_body_rate =
-    magnitude("a body rate", Dim::angular_rate, 1.0e4 * k_deg);
+inline constexpr Range k_body_rate = magnitude("a body rate", Dim::angular_rate, 1.0e4 * k_deg);
 
 // ---- Environment ----------------------------------------------------------------------------
 inline constexpr Range k_planet_radius = positive("a planet radius", Dim::length, 1.0e9);
-inline constexpr Range k_flattening = Range{"a flattening", Dim::dimensionless, 0.0, 1.0,
-                                            false, true};
+inline constexpr Range k_flattening =
+    Range{"a flattening", Dim::dimensionless, 0.0, 1.0, false, true};
 inline constexpr Range k_inverse_flattening =
     Range{"an inverse flattening", Dim::dimensionless, 1.0, k_inf, true, false};
 /// The earth turns at 7.29e-5 rad/s; 1e-2 rad/s is a day of ten minutes.
 inline constexpr Range k_rotation_rate =
     magnitude("a planet rotation rate", Dim::angular_rate, 1.0e-2);
-inline constexpr Range k_rotation_angle =
-    magnitude("a rotation angle", Dim::angle, 360.0 * k_deg);
+inline constexpr Range k_rotation_angle = magnitude("a rotation angle", Dim::angle, 360.0 * k_deg);
 inline constexpr Range k_mu = positive("a gravitational parameter", Dim::gravitational_parameter);
 inline constexpr Range k_gravity = positive("a surface gravity", Dim::acceleration, 1.0e3);
 inline constexpr Range k_constant_gravity =
@@ -99,16 +95,13 @@ inline constexpr Range k_constant_gravity =
 /// Zonal harmonics: the earth's J2 is 1.08e-3.
 inline constexpr Range k_zonal = magnitude("a zonal coefficient", Dim::dimensionless, 1.0);
 inline constexpr Range k_air_density = non_negative("an air density", Dim::density, 1.0e3);
-inline constexpr Range k_surface_density =
-    positive("a surface air density", Dim::density, 1.0e3);
+inline constexpr Range k_surface_density = positive("a surface air density", Dim::density, 1.0e3);
 inline constexpr Range k_scale_height = positive("a scale height", Dim::length, 1.0e7);
-inline constexpr Range k_air_temperature =
-    positive("an air temperature", Dim::temperature, 1.0e4);
+inline constexpr Range k_air_temperature = positive("an air temperature", Dim::temperature, 1.0e4);
 inline constexpr Range k_air_pressure = non_negative("an air pressure", Dim::pressure, 1.0e7);
 /// Jet streams reach 1e2 m/s.
 inline constexpr Range k_wind_speed = non_negative("a wind speed", Dim::speed, 1.0e3);
-inline constexpr Range k_wind_direction =
-    magnitude("a wind direction", Dim::angle, 360.0 * k_deg);
+inline constexpr Range k_wind_direction = magnitude("a wind direction", Dim::angle, 360.0 * k_deg);
 
 // ---- Vehicle --------------------------------------------------------------------------------
 inline constexpr Range k_part_mass = non_negative("a mass", Dim::mass);
@@ -126,8 +119,7 @@ inline constexpr Range k_thrust = non_negative("a thrust", Dim::force);
 inline constexpr Range k_positive_thrust = positive("a thrust", Dim::force);
 /// Electric thrusters reach 1e4 s.
 inline constexpr Range k_isp = positive("a specific impulse", Dim::time, 1.0e5);
-inline constexpr Range k_design_pressure =
-    non_negative("a design pressure", Dim::pressure, 1.0e7);
+inline constexpr Range k_design_pressure = non_negative("a design pressure", Dim::pressure, 1.0e7);
 inline constexpr Range k_reference_pressure =
     positive("a reference pressure", Dim::pressure, 1.0e7);
 inline constexpr Range k_nozzle_exit_area = non_negative("a nozzle exit area", Dim::area, 1.0e3);

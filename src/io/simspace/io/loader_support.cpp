@@ -142,7 +142,7 @@ std::vector<std::string> read_names(const ConfigNode& parent, std::string_view k
 
 std::string range_text(const Range& range, std::string_view unit) {
   const double factor = unit.empty() ? 1.0 : parse_unit(unit).factor_to_si;
-  const std::string symbol = !unit.empty() ? std::string(unit)
+  const std::string symbol = !unit.empty()                     ? std::string(unit)
                              : range.dim == Dim::dimensionless ? std::string()
                                                                : si_unit(range.dim);
   const auto end = [&](double value_si) {
@@ -211,7 +211,8 @@ Vec3 read_axes_in(const ConfigNode& parent, std::string_view key, const Range& r
   if (!node->is_map()) {
     fail_at(*node, "expected " + describe(range.dim) + " for every axis, or a map {x, y, z}");
   }
-  return Vec3(read_in_or(*node, "x", range, fallback_si), read_in_or(*node, "y", range, fallback_si),
+  return Vec3(read_in_or(*node, "x", range, fallback_si),
+              read_in_or(*node, "y", range, fallback_si),
               read_in_or(*node, "z", range, fallback_si));
 }
 

@@ -119,9 +119,9 @@ SimulationSection read_simulation(const ConfigNode& node) {
   s.config.stop_at_ground_impact =
       node.get_or<bool>("stop_at_ground_impact", s.config.stop_at_ground_impact);
   s.config.inertia_rate_term = node.get_or<bool>("inertia_rate_term", s.config.inertia_rate_term);
-  s.config.actuator_time_constant_s = read_in_or(
-      node, "actuator_time_constant", ranges::k_actuator_time_constant,
-      s.config.actuator_time_constant_s);
+  s.config.actuator_time_constant_s =
+      read_in_or(node, "actuator_time_constant", ranges::k_actuator_time_constant,
+                 s.config.actuator_time_constant_s);
   return s;
 }
 
@@ -157,8 +157,7 @@ constexpr std::array<EndKey, 8> k_crossings{{
     {"relative_speed", sim::EndCondition::Kind::relative_speed, &ranges::k_end_speed},
     {"mach", sim::EndCondition::Kind::mach, &ranges::k_mach},
     {"dynamic_pressure", sim::EndCondition::Kind::dynamic_pressure, &ranges::k_dynamic_pressure},
-    {"flight_path_angle", sim::EndCondition::Kind::flight_path_angle,
-     &ranges::k_flight_path_angle},
+    {"flight_path_angle", sim::EndCondition::Kind::flight_path_angle, &ranges::k_flight_path_angle},
 }};
 
 std::vector<sim::EndCondition> read_end(const ConfigNode& node, const vehicle::Vehicle& veh) {

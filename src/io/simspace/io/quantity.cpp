@@ -127,10 +127,18 @@ const DimensionName* find_name(const Dimension& dim) {
   return nullptr;
 }
 
+/// The SI unit of `dim` as messages write it: its named unit where it has one ("N", "Pa",
+/// "J"), else si_unit ("kg*m^2").
+std::string unit_symbol(const Dimension& dim) {
+  const DimensionName* n = find_name(dim);
+  if (n == nullptr || n->symbol.empty()) return si_unit(dim);
+  return std::string(n->symbol.substr(0, n->symbol.find(',')));
+}
+
 /// `value_si` with its SI unit, "2e+10 m"; a plain number alone.
 std::string si_text(double value_si, const Dimension& dim) {
   return dim == Dim::dimensionless ? fmt::format("{:g}", value_si)
-                                   : fmt::format("{:g} {}", value_si, si_unit(dim));
+                                   : fmt::format("{:g} {}", value_si, unit_symbol(dim));
 }
 
 /// " (1e+07 km)": `value_si` in the unit of the quantity text `written`; "" when that has none,
@@ -328,7 +336,7 @@ double checked_si(double value_si, const Dimension& dim, std::string_view writte
                   const SourceLocation& where) {
   if (!std::isfinite(value_si)) {
     throw InputError(where, fmt::format("{} is not a finite number once converted to SI ({})",
-                                        in_quotes(trim(written)), si_unit(dim)));
+                                        in_quotes(trim(written)), unit_symbol(dim)));
   }
   const double largest = largest_accepted_si(dim);
   if (!(std::abs(value_si) <= largest)) {
@@ -421,7 +429,7 @@ Quantity parse_quantity(std::string_view text, const SourceLocation& where) {
   const double value_si = parts.value * unit.factor_to_si;
   if (!std::isfinite(value_si)) {
     throw InputError(where, fmt::format("{} is not a finite number once converted to SI ({})",
-                                        in_quotes(trim(text)), si_unit(unit.dim)));
+                                        in_quotes(trim(text)), unit_symbol(unit.dim)));
   }
   return {value_si, unit.dim, true};
 }
@@ -460,9 +468,9 @@ double parse_quantity(std::string_view text, const Dimension& expected,
                                 " (" + describe(q.dim) + ")");
   }
   if (!q.has_unit && q.value_si != 0.0 && needs_unit(expected)) {
-    throw InputError(where, fmt::format("{} needs a unit ({}), got the plain number {}",
-                                        phrase_of(expected), angle_units_hint(expected),
-                                        in_quotes(trim(text))));
+    throw InputError(
+        where, fmt::format("{} needs a unit ({}), got the plain number {}", phrase_of(expected),
+                           angle_units_hint(expected), in_quotes(trim(text))));
   }
   return checked_si(q.value_si, expected, text, where);
 }

@@ -128,11 +128,10 @@ void require_in_range(const Column& column, const Range& range) {
     }
     const std::string& unit = column.units[i];
     const double factor = unit.empty() ? 1.0 : parse_unit(unit).factor_to_si;
-    const std::string written = fmt::format("{:g}{}{}", column.values_si[i] / factor,
-                                            unit.empty() ? "" : " ", unit);
-    throw InputError(column.where[i], fmt::format("expected {} {}, got '{}' (entry {})",
-                                                  range.what, range_text(range, unit), written,
-                                                  i + 1));
+    const std::string written =
+        fmt::format("{:g}{}{}", column.values_si[i] / factor, unit.empty() ? "" : " ", unit);
+    throw InputError(column.where[i], fmt::format("expected {} {}, got '{}' (entry {})", range.what,
+                                                  range_text(range, unit), written, i + 1));
   }
 }
 

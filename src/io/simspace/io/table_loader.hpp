@@ -44,9 +44,9 @@ void require_in_range(const Column& column, const Range& range);
 
 /// A named column of a table and the dimension of its values.
 struct ColumnSpec {
-  std::string_view name;          ///< key in the mission file, column name in a CSV file
-  Dimension dim;                  ///< dimension of the values
-  const Range* range = nullptr;   ///< the accepted values (input_ranges.hpp), if limited
+  std::string_view name;         ///< key in the mission file, column name in a CSV file
+  Dimension dim;                 ///< dimension of the values
+  const Range* range = nullptr;  ///< the accepted values (input_ranges.hpp), if limited
 };
 
 /// Columns of a table, read either inline (`{time: [...], thrust: [...]}`, each a list with

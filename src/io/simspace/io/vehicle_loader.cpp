@@ -32,11 +32,11 @@ vehicle::SolidMotorConfig read_solid(const ConfigNode& m, std::string name,
                                      const double* default_propellant_kg) {
   vehicle::SolidMotorConfig c{
       .name = name,
-      .thrust_N_vs_time_s = read_table1d(
-          m.at("thrust_curve", "a thrust curve {time, thrust}"),
-          ColumnSpec{"time", Dim::time, &ranges::k_time_since_ignition},
-          ColumnSpec{"thrust", Dim::force, &ranges::k_thrust}, name + ".thrust_curve",
-          interp::Extrapolation::clamp),
+      .thrust_N_vs_time_s =
+          read_table1d(m.at("thrust_curve", "a thrust curve {time, thrust}"),
+                       ColumnSpec{"time", Dim::time, &ranges::k_time_since_ignition},
+                       ColumnSpec{"thrust", Dim::force, &ranges::k_thrust}, name + ".thrust_curve",
+                       interp::Extrapolation::clamp),
   };
   c.design_pressure_pa = read_in_or(m, "design_pressure", ranges::k_design_pressure, 0.0);
   c.nozzle_exit_area_m2 = read_in_or(m, "nozzle_exit_area", ranges::k_nozzle_exit_area, 0.0);
@@ -70,13 +70,13 @@ vehicle::LiquidMotorConfig read_liquid(const ConfigNode& m, std::string name) {
     c.sea_level_isp_s = read_in(m, "sea_level_isp", ranges::k_isp);
   }
   c.nozzle_exit_area_m2 = read_in_or(m, "nozzle_exit_area", ranges::k_nozzle_exit_area, 0.0);
-  c.sea_level_pressure_pa = read_in_or(m, "sea_level_pressure", ranges::k_reference_pressure,
-                                       constants::us76::k_p0_pa);
+  c.sea_level_pressure_pa =
+      read_in_or(m, "sea_level_pressure", ranges::k_reference_pressure, constants::us76::k_p0_pa);
   if (const ConfigNode* throttle = m.find("throttle")) {
-    c.throttle_vs_time_s = read_table1d(
-        *throttle, ColumnSpec{"time", Dim::time, &ranges::k_time_since_ignition},
-        ColumnSpec{"value", Dim::dimensionless, &ranges::k_throttle}, name + ".throttle",
-        interp::Extrapolation::clamp);
+    c.throttle_vs_time_s =
+        read_table1d(*throttle, ColumnSpec{"time", Dim::time, &ranges::k_time_since_ignition},
+                     ColumnSpec{"value", Dim::dimensionless, &ranges::k_throttle},
+                     name + ".throttle", interp::Extrapolation::clamp);
   }
   c.tank = m.get_or("tank", "");
   std::tie(c.misalignment_xi_rad, c.misalignment_eta_rad) = read_misalignment(m);
@@ -107,8 +107,8 @@ vehicle::StageMassTable read_mass_table(const ConfigNode& node, const std::strin
       continue;
     }
     column_of[k] = static_cast<int>(specs.size());
-    const Range* range = k < 3 ? &ranges::k_body_station
-                               : (k < 6 ? &ranges::k_moment_of_inertia : nullptr);
+    const Range* range =
+        k < 3 ? &ranges::k_body_station : (k < 6 ? &ranges::k_moment_of_inertia : nullptr);
     specs.push_back(ColumnSpec{k_names[k], k < 3 ? Dim::length : Dim::inertia, range});
   }
   std::vector<Column> columns = read_columns(node, specs);

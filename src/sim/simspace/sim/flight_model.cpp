@@ -196,8 +196,8 @@ void FlightSystem::require_finite_outputs(const Block& block, double t_s) const 
       throw NumericalError(fmt::format(
           "non-finite value {} in flight variable '{}'{} written by {} from finite inputs at "
           "t = {} s",
-          values[i], reg.name(id), values.size() > 1 ? fmt::format("[{}]", i) : "",
-          describe(block), t_s));
+          values[i], reg.name(id), values.size() > 1 ? fmt::format("[{}]", i) : "", describe(block),
+          t_s));
     }
   }
 }
@@ -214,8 +214,8 @@ void FlightSystem::diagnose(double t_s, const VecX& x) {
       const double v = x[s.offset + static_cast<int>(i)];
       if (std::isfinite(v)) continue;
       throw NumericalError(fmt::format(
-          "non-finite state {} in '{}'[{}] at t = {} s: the integrator's last step overflowed",
-          v, reg.name(s.state), i, t_s));
+          "non-finite state {} in '{}'[{}] at t = {} s: the integrator's last step overflowed", v,
+          reg.name(s.state), i, t_s));
     }
   }
   load(t_s, x);
@@ -258,8 +258,8 @@ void FlightSystem::report_failed_block(const Block& block, const char* what, dou
     throw NumericalError(fmt::format("{}, in {} at t = {} s", what, describe(block), t_s));
   }
   const auto values = ws_.view(var);
-  const double bad = *std::find_if(values.begin(), values.end(),
-                                   [](double v) { return !std::isfinite(v); });
+  const double bad =
+      *std::find_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); });
   throw NumericalError(fmt::format(
       "non-finite value {} in flight variable '{}' written by {} from finite inputs at t = {} s; "
       "it reached block '{}', which failed: {}",

@@ -1,7 +1,6 @@
 #include "simspace/vehicle/mass_extremes.hpp"
 
 #include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <limits>
 
@@ -48,8 +47,8 @@ struct PartBound {
 
 void add_part(PartBound& sum, const MassProperties& part, double least_moment_kg_m2) {
   sum.least_moment_kg_m2 += least_moment_kg_m2;
-  sum.trace_bound_kg_m2 += part.inertia_cg_body_kg_m2.trace() +
-                           2.0 * part.mass_kg * part.cg_body_m.squaredNorm();
+  sum.trace_bound_kg_m2 +=
+      part.inertia_cg_body_kg_m2.trace() + 2.0 * part.mass_kg * part.cg_body_m.squaredNorm();
 }
 
 /// The sums of PartBound over the attached parts. The propellant body's own inertia, f I_full,
@@ -69,7 +68,8 @@ PartBound part_bounds(const Vehicle& vehicle, const AttachedSet& attached) {
     PartBound worst;
     for (double left : tank_loads(vehicle, attached, s)) {
       const double consumed = stage.propellant.mass_kg - left;
-      const MassProperties p = stage_table_at(*stage.mass_table, consumed, stage.dry.mass_kg + left);
+      const MassProperties p =
+          stage_table_at(*stage.mass_table, consumed, stage.dry.mass_kg + left);
       least = std::min(least, principal_moments(p.inertia_cg_body_kg_m2)(0));
       PartBound one;
       add_part(one, p, 0.0);

@@ -117,10 +117,10 @@ void require_valid(const MassProperties& props, std::string_view key) {
   }
   if (const char* problem = inertia_problem(props.inertia_cg_body_kg_m2, 1e-9)) {
     const Mat3& i = props.inertia_cg_body_kg_m2;
-    const Vec3 principal = i.allFinite()
-                               ? Vec3(Eigen::SelfAdjointEigenSolver<Mat3>(
-                                          i, Eigen::EigenvaluesOnly).eigenvalues())
-                               : Vec3::Constant(std::nan(""));
+    const Vec3 principal =
+        i.allFinite()
+            ? Vec3(Eigen::SelfAdjointEigenSolver<Mat3>(i, Eigen::EigenvaluesOnly).eigenvalues())
+            : Vec3::Constant(std::nan(""));
     throw InputError(k, fmt::format("{} (principal moments {:g}, {:g}, {:g} kg m^2)", problem,
                                     principal(0), principal(1), principal(2)));
   }
