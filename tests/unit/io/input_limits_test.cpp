@@ -226,7 +226,7 @@ TEST_F(InputLimits, ALongBadValueIsEchoedCut) {
 TEST_F(InputLimits, AnOutputGridOfTooManyRowsIsRefusedNamingTheKeysAndTheLimit) {
   edit("interval: 1 s", "interval: 1e-9 s");
   expect_at(error(), path("mission.yaml"), 16, "simulation.output.interval", "k_max_output_rows");
-  edit("max_time: 10 s", "max_time: 1e12 s");
+  edit("max_time: 10 s", "max_time: 1e8 s");
   const InputError e = error({"simulation.integrator.method=dopri5"});
   expect_at(e, path("mission.yaml"), 16, "simulation.output.interval", "simulation.max_time");
   // Events only (interval 0) asks for no grid at all.
@@ -237,7 +237,7 @@ TEST_F(InputLimits, AnOutputGridOfTooManyRowsIsRefusedNamingTheKeysAndTheLimit) 
 TEST_F(InputLimits, AFixedStepBelowMinStepOrTakingTooManyStepsIsRefused) {
   edit("step: 0.01 s", "step: 1e-12 s");
   expect_at(error(), path("mission.yaml"), 15, "simulation.integrator.step", "min_step");
-  edit("max_time: 10 s", "max_time: 1e9 s");
+  edit("max_time: 10 s", "max_time: 1e8 s");
   const InputError e = error({"simulation.output.interval=0"});
   expect_at(e, path("mission.yaml"), 15, "simulation.integrator.step", "k_max_steps_per_phase");
   EXPECT_NE(e.message().find("simulation.max_time"), std::string::npos) << e.what();

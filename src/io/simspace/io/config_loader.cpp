@@ -63,9 +63,20 @@ std::vector<const ConfigNode*> include_names(const ConfigNode& include) {
 
 ConfigNode load_tree(std::string_view text, const fs::path& file, IncludeChain& chain);
 
+/// The path that identifies `file` in the include chain: its weakly canonical form, or its
+/// normal absolute form when that cannot be resolved (a name too long, a loop of links); the
+/// read that follows then reports the cause at the naming key.
+fs::path identity_of(const fs::path& file) {
+  std::error_code ec;
+  fs::path canonical = fs::weakly_canonical(file, ec);
+  if (!ec) return canonical;
+  const fs::path absolute = fs::absolute(file, ec);
+  return ec ? file.lexically_normal() : absolute.lexically_normal();
+}
+
 ConfigNode load_included(const ConfigNode& name, const fs::path& including, IncludeChain& chain) {
   const fs::path file = (including.parent_path() / name.as_string()).lexically_normal();
-  const fs::path canonical = fs::weakly_canonical(file);
+  const fs::path canonical = identity_of(file);
   if (std::find(chain.canonical.begin(), chain.canonical.end(), canonical) !=
       chain.canonical.end()) {
     throw InputError(name.where(), "include cycle: " + chain.describe(file.string()));
@@ -258,7 +269,10 @@ void parse_row(std::string_view line, const SourceLocation& where, std::vector<C
       throw InputError(SourceLocation{where.file, where.line, columns[c].name},
                        "expected a number, got " + in_quotes(cells[c]));
     }
-    columns[c].values_si.push_back(*value * factors[c]);
+    const SourceLocation cell{where.file, where.line, columns[c].name};
+    const std::string written = fmt::format("{} {}", cells[c], columns[c].unit);
+    columns[c].values_si.push_back(
+        in_unit_si(*value, Unit{factors[c], columns[c].dim}, written, cell));
   }
 }
 
@@ -283,7 +297,7 @@ void check_csv_text(std::string_view line, const SourceLocation& where) {
 
 ConfigNode parse_config(std::string_view yaml_text, const fs::path& file_name,
                         std::span<const std::string> set_overrides) {
-  IncludeChain chain{{fs::weakly_canonical(file_name)}, {file_name.string()}, NodeBudget{}};
+  IncludeChain chain{{identity_of(file_name)}, {file_name.string()}, NodeBudget{}};
   ConfigNode root = load_tree(yaml_text, file_name, chain);
   for (const std::string& assignment : set_overrides) {
     apply_override(root, assignment);
@@ -361,10 +375,22 @@ const CsvColumn& CsvTable::column(std::string_view name) const {
 
 std::span<const double> CsvTable::values(std::string_view name, const Dimension& expected) const {
   const CsvColumn& c = column(name);
+  const SourceLocation header{file_, header_line_, c.name};
   if (!c.unit.empty() && c.dim != expected) {
-    throw InputError(SourceLocation{file_, header_line_, c.name},
-                     "expected " + describe(expected) + ", got unit " + in_quotes(c.unit) + " (" +
-                         describe(c.dim) + ")");
+    throw InputError(header, "expected " + describe(expected) + ", got unit " + in_quotes(c.unit) +
+                                 " (" + describe(c.dim) + ")");
+  }
+  if (c.unit.empty() && needs_unit(expected)) {
+    throw InputError(header, fmt::format("the column '{}' holds {} and needs a unit in the header, "
+                                         "e.g. '{} [deg]'",
+                                         c.name, describe(expected), c.name));
+  }
+  // The magnitude bound of the dimension the reader expects (a column without a unit is SI).
+  const double factor = c.unit.empty() ? 1.0 : parse_unit(c.unit, header).factor_to_si;
+  for (std::size_t row = 0; row < c.values_si.size(); ++row) {
+    const double value_si = c.values_si[row];
+    checked_si(value_si, expected, fmt::format("{:g} {}", value_si / factor, c.unit),
+               SourceLocation{file_, row_lines_[row], c.name});
   }
   return c.values_si;
 }
