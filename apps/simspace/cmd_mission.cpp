@@ -13,6 +13,7 @@
 
 #include "commands.hpp"
 #include "simspace/core/error.hpp"
+#include "simspace/io/config_loader.hpp"
 #include "simspace/io/mission_loader.hpp"
 #include "simspace/io/run_outputs.hpp"
 #include "simspace/sim/run.hpp"
@@ -29,10 +30,15 @@ struct MissionOptions {
   bool quiet = false;
 };
 
-std::shared_ptr<const sim::MissionConfig> load(const MissionOptions& o) {
+/// The --set assignments of `o`, with --dof as one more.
+std::vector<std::string> overrides_of(const MissionOptions& o) {
   std::vector<std::string> overrides = o.overrides;
   if (o.dof != 0) overrides.push_back(fmt::format("simulation.dof={}", o.dof));
-  return io::load_mission(o.file, overrides);
+  return overrides;
+}
+
+std::shared_ptr<const sim::MissionConfig> load(const MissionOptions& o) {
+  return io::load_mission(o.file, overrides_of(o));
 }
 
 /// A one-line progress display on stderr, redrawn at most ten times a second.
@@ -165,11 +171,13 @@ void register_mission_commands(CLI::App& app, int& exit_code) {
       "check", "Validate a mission file, or a problem file and its mission, without flying it");
   add_common(check_cmd, *check_opts);
   check_cmd->callback([check_opts] {
-    if (is_problem_file(check_opts->file)) {
+    // Read once: a problem file is checked by check_problem, a mission built from this tree.
+    const io::ConfigNode root = io::load_config(check_opts->file, overrides_of(*check_opts));
+    if (is_problem(root)) {
       fmt::print("{}: ok ({})\n", check_opts->file, check_problem(check_opts->file));
       return;
     }
-    const auto mission = load(*check_opts);
+    const std::shared_ptr<const sim::MissionConfig> mission = io::build_mission(root);
     const sim::FlightModel model(mission);
     (void)sim::describe_plan(model);  // builds and orders every phase's blocks
     fmt::print("{}: ok ({} phases, {} stages, {}-DOF)\n", check_opts->file, mission->phases.size(),

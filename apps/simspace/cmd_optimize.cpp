@@ -207,8 +207,7 @@ int optimize(const OptimizeOptions& o) {
 
 }  // namespace
 
-bool is_problem_file(const std::filesystem::path& file) {
-  const io::ConfigNode root = io::load_config(file);
+bool is_problem(const io::ConfigNode& root) {
   return root.is_map() && (root.has("staging") || root.has("mission"));
 }
 

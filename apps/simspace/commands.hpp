@@ -4,6 +4,7 @@
 /// them into a message and an exit status.
 
 #include <CLI/CLI.hpp>
+#include "simspace/io/config_node.hpp"
 
 #include <filesystem>
 #include <string>
@@ -27,9 +28,9 @@ void register_export_command(CLI::App& app);
 /// optimisation did not converge or a staging problem has no solution.
 void register_optimize_command(CLI::App& app, int& exit_code);
 
-/// Whether `file` is a problem file (a top-level `staging:` or `mission:` key) rather than a
-/// mission file. InputError when it cannot be read.
-bool is_problem_file(const std::filesystem::path& file);
+/// Whether the file read as `root` is a problem file (a top-level `staging:` or `mission:` key)
+/// rather than a mission file.
+bool is_problem(const io::ConfigNode& root);
 
 /// Reads and checks a problem file as `simspace optimize` would (its mission included) without
 /// solving it; returns what was checked, e.g. "level 2: 3 design variables, mission m.yaml".
