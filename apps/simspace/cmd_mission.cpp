@@ -12,10 +12,12 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "simspace/core/constants.hpp"
 #include "simspace/core/error.hpp"
 #include "simspace/io/config_loader.hpp"
 #include "simspace/io/mission_loader.hpp"
 #include "simspace/io/run_outputs.hpp"
+#include "simspace/safety/range_safety.hpp"
 #include "simspace/sim/run.hpp"
 #include "simspace/sim/trajectory.hpp"
 
@@ -124,8 +126,26 @@ std::filesystem::path output_dir(const MissionOptions& o) {
                            : std::filesystem::path(o.out_dir);
 }
 
+/// The impact of every jettisoned part, one line each.
+void print_impacts(const safety::RangeSafetyResult& rs) {
+  if (rs.impacts.empty()) return;
+  fmt::print("\n{:<20} {:>10} {:>10} {:>11} {:>12} {:>10} {:>11}\n", "part", "sep. [s]",
+             "impact [s]", "lat [deg]", "lon [deg]", "range [km]", "speed [m/s]");
+  for (const safety::PartImpact& p : rs.impacts) {
+    const safety::ImpactPoint& i = p.impact;
+    fmt::print("{:<20.20} {:>10.2f} {:>10} {:>11} {:>12} {:>10} {:>11}\n", p.part,
+               p.separation_time_s, fmt_or_dash(i.impact_time_s, "{:.2f}"),
+               fmt_or_dash(i.latitude_rad / constants::k_deg, "{:.4f}"),
+               fmt_or_dash(i.longitude_rad / constants::k_deg, "{:.4f}"),
+               fmt_or_dash(i.range_m / 1000.0, "{:.1f}"), fmt_or_dash(i.speed_m_s, "{:.1f}"));
+  }
+}
+
 int run(const MissionOptions& o) {
-  const auto mission = load(o);
+  const io::ConfigNode root = io::load_config(o.file, overrides_of(o));
+  const io::MissionBuild build = io::build_mission_parts(root);
+  const std::shared_ptr<const sim::MissionConfig> mission = build.mission;
+  const safety::RangeSafetyConfig& safety_config = build.range_safety;
   const sim::FlightModel model(mission);
   const std::filesystem::path dir = output_dir(o);
   io::prepare_output_dir(dir, "-o");
@@ -134,9 +154,15 @@ int run(const MissionOptions& o) {
   options.progress = [&](double t, std::size_t phase, const std::vector<double>& row) {
     progress.update(t, mission->phases.at(phase).name, row);
   };
+  options.keep_checkpoints = safety_config.enabled && safety_config.impacts;
   const sim::RunResult result = sim::run_mission(model, options);
-  const io::OutputFiles files = io::write_run_outputs(dir, *mission, result);
-  if (!o.quiet) print_report(*mission, result, files);
+  const safety::RangeSafetyResult rs = safety::analyse_run(*mission, result, safety_config);
+  const io::OutputFiles files = io::write_run_outputs(
+      dir, *mission, result, safety_config.enabled ? &rs : nullptr, safety_config.ground_track);
+  if (!o.quiet) {
+    print_report(*mission, result, files);
+    print_impacts(rs);
+  }
   return report_status(result);
 }
 

@@ -115,3 +115,10 @@ phases:
     guidance: {hold_attitude: phase_start, spin: 2 rev/s}   # the 3-DOF attitude; 6-DOF flies free
     control: none                                # spin-stabilised, no control
     end: {burnout: stage4_motor}
+
+# Range safety (docs/range-safety.md): the vacuum and drag-included IIP of every trajectory row,
+# and the ballistic flights of the spent stages and the heat shield (their `debris:` drag is in
+# vehicle.yaml) to impacts.csv, summary.json and ground_track.geojson / .kml.
+range_safety:
+  iip: {vacuum: true, drag: true}
+  impacts: true

@@ -129,6 +129,11 @@ inline constexpr Range k_isp_gravity = positive("a gravity for Isp", Dim::accele
 inline constexpr Range k_consumed = non_negative("a propellant consumed", Dim::mass);
 inline constexpr Range k_reference_area = positive("a reference area", Dim::area, 1.0e4);
 inline constexpr Range k_reference_length = positive("a reference length", Dim::length, 1.0e4);
+/// A jettisoned part's drag (`debris:`, docs/vehicle.md): its reference area and drag
+/// coefficient (a tumbling body is near 1; 100 refuses only a slip).
+inline constexpr Range k_debris_area = positive("a debris reference area", Dim::area, 1.0e4);
+inline constexpr Range k_drag_coefficient =
+    non_negative("a drag coefficient", Dim::dimensionless, 100.0);
 
 // ---- Simulation -----------------------------------------------------------------------------
 inline constexpr Range k_step = positive("an integration step", Dim::time, 1.0e4);

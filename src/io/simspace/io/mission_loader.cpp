@@ -18,6 +18,7 @@
 #include "simspace/io/flight_mass_check.hpp"
 #include "simspace/io/guidance_loader.hpp"
 #include "simspace/io/loader_support.hpp"
+#include "simspace/io/range_safety_loader.hpp"
 #include "simspace/io/vehicle_loader.hpp"
 #include "simspace/ode/stepper.hpp"
 #include "simspace/sim/flight_model.hpp"
@@ -497,6 +498,7 @@ MissionBuild build_mission_parts(const ConfigNode& root, SharedModels* shared) {
   }
   check_end_variables(m, phases);
   check_flight_mass(*m, root);
+  build.range_safety = read_range_safety(root);
   root.require_all_used();
   check_phase_sequence(*m, phases, ctx);
   record_input_locations(root, *m);

@@ -12,6 +12,7 @@
 #include "simspace/io/config_node.hpp"
 #include "simspace/io/environment_loader.hpp"
 #include "simspace/io/vehicle_loader.hpp"
+#include "simspace/safety/range_safety_config.hpp"
 #include "simspace/sim/mission.hpp"
 
 namespace simspace::io {
@@ -35,6 +36,9 @@ struct MissionBuild {
   VehicleModels models;
   /// The `simulation:` section's integrator, which a phase without its own takes.
   sim::IntegratorConfig default_integrator;
+  /// The `range_safety:` section and the parts' `debris:` keys (io/range_safety_loader.hpp),
+  /// which the run's range-safety pass reads (safety/range_safety.hpp).
+  safety::RangeSafetyConfig range_safety;
 };
 
 /// build_mission, keeping the vehicle's models.

@@ -99,13 +99,35 @@ void write_atomically(const std::filesystem::path& path,
   }
 }
 
+/// impacts.csv (parts flown), ground_track.geojson and ground_track.kml (`ground_track`).
+void write_range_safety_files(const std::filesystem::path& dir,
+                              const sim::MissionConfig& mission, const sim::RunResult& result,
+                              const safety::RangeSafetyResult& rs, bool ground_track,
+                              OutputFiles& files) {
+  if (!rs.impacts.empty()) {
+    files.range_safety.push_back(dir / "impacts.csv");
+    write_atomically(files.range_safety.back(),
+                     [&](std::ostream& out) { write_impacts_csv(rs, out); });
+  }
+  if (!ground_track) return;
+  files.range_safety.push_back(dir / "ground_track.geojson");
+  write_atomically(files.range_safety.back(), [&](std::ostream& out) {
+    out << json_text(ground_track_geojson(mission, result.trajectory, rs)) << "\n";
+  });
+  files.range_safety.push_back(dir / "ground_track.kml");
+  write_atomically(files.range_safety.back(), [&](std::ostream& out) {
+    write_ground_track_kml(mission, result.trajectory, rs, out);
+  });
+}
+
 }  // namespace
 
 std::string json_text(const nlohmann::json& j) {
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
-void write_trajectory_csv(const sim::Trajectory& trajectory, std::ostream& out) {
+void write_trajectory_csv(const sim::Trajectory& trajectory, std::ostream& out,
+                          std::span<const ExtraColumn> extra) {
   const auto cols = sim::trajectory_columns();
   // %.10g (as printf), formatted in place: the file has ~100 numbers per row.
   std::array<char, 32> text{};
@@ -116,16 +138,25 @@ void write_trajectory_csv(const sim::Trajectory& trajectory, std::ostream& out) 
   };
   for (std::size_t k = 0; k < cols.size(); ++k) {
     out << cols[k].name << " [" << cols[k].written_unit << "]";
-    out << (k == 0 ? ",phase," : (k + 1 < cols.size() ? "," : "\n"));
+    out << (k == 0 ? ",phase," : (k + 1 < cols.size() ? "," : ""));
   }
+  for (const ExtraColumn& c : extra) out << "," << c.name << " [" << c.written_unit << "]";
+  out << "\n";
   for (std::size_t i = 0; i < trajectory.rows.size(); ++i) {
     const auto& row = trajectory.rows[i];
     for (std::size_t k = 0; k < row.size(); ++k) {
       const double value = cols[k].written(row[k]);
       if (std::isfinite(value)) write_number(value);
       if (k == 0) out << "," << trajectory.phase_names.at(trajectory.phase_of_row[i]);
-      out << (k + 1 < row.size() ? "," : "\n");
+      if (k + 1 < row.size()) out << ",";
     }
+    for (const ExtraColumn& c : extra) {
+      out << ",";
+      const double value = i < c.values_si.size() ? c.values_si[i] / c.written_unit_si
+                                                : std::numeric_limits<double>::quiet_NaN();
+      if (std::isfinite(value)) write_number(value);
+    }
+    out << "\n";
   }
 }
 
@@ -201,18 +232,25 @@ void prepare_output_dir(const std::filesystem::path& dir, const std::string& opt
 }
 
 OutputFiles write_run_outputs(const std::filesystem::path& dir, const sim::MissionConfig& mission,
-                              const sim::RunResult& result) {
+                              const sim::RunResult& result,
+                              const safety::RangeSafetyResult* safety, bool ground_track) {
   std::filesystem::create_directories(dir);
   const bool failed = result.status == sim::RunStatus::failed;
   OutputFiles files{dir / (failed ? "trajectory.partial.csv" : "trajectory.csv"),
-                    dir / "summary.json"};
+                    dir / "summary.json", {}};
   // A failed run must not leave an earlier complete trajectory beside its summary.
   if (failed) std::filesystem::remove(dir / "trajectory.csv");
-  write_atomically(files.trajectory,
-                   [&](std::ostream& out) { write_trajectory_csv(result.trajectory, out); });
-  write_atomically(files.summary, [&](std::ostream& out) {
-    out << json_text(run_summary(mission, result)) << "\n";
+  const std::vector<ExtraColumn> extra =
+      safety != nullptr ? iip_columns(*safety) : std::vector<ExtraColumn>{};
+  write_atomically(files.trajectory, [&](std::ostream& out) {
+    write_trajectory_csv(result.trajectory, out, extra);
   });
+  write_atomically(files.summary, [&](std::ostream& out) {
+    nlohmann::json summary = run_summary(mission, result);
+    if (safety != nullptr) summary["impacts"] = impacts_json(*safety);
+    out << json_text(summary) << "\n";
+  });
+  if (safety != nullptr) write_range_safety_files(dir, mission, result, *safety, ground_track, files);
   return files;
 }
 

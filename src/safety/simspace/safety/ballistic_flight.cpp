@@ -1,0 +1,228 @@
+#include "simspace/safety/ballistic_flight.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "simspace/math/frames.hpp"
+
+namespace simspace::safety {
+namespace {
+
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+/// Dormand-Prince 5(4) coefficients (Hairer, Norsett & Wanner, table II.5.2).
+namespace dp {
+constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+constexpr double a21 = 1.0 / 5;
+constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
+constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
+                 a54 = -212.0 / 729;
+constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                 a65 = -5103.0 / 18656;
+constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784,
+                 b6 = 11.0 / 84;
+// b - b_hat (the embedded fourth-order solution), the error estimate's weights.
+constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
+                 e6 = 22.0 / 525, e7 = -1.0 / 40;
+}  // namespace dp
+
+/// The right-hand side and its counter.
+struct Rhs {
+  const BallisticEnvironment& env;
+  const DragModel* drag;
+  double mass_kg;
+  int evaluations = 0;
+
+  Vec6 operator()(double t, const Vec6& y) {
+    ++evaluations;
+    Vec6 f;
+    f.head<3>() = y.tail<3>();
+    f.tail<3>() = ballistic_acceleration(env, drag, mass_kg, t, y.head<3>(), y.tail<3>());
+    return f;
+  }
+};
+
+/// One Dormand-Prince step of size h from (t, y) with f0 = f(t, y): the new state, its
+/// derivative (FSAL) and the scaled error norm.
+struct Step {
+  Vec6 y;
+  Vec6 f;
+  double error = 0.0;
+};
+
+Step dp_step(Rhs& rhs, double t, const Vec6& y, const Vec6& f0, double h,
+             const BallisticOptions& o) {
+  using namespace dp;
+  const Vec6 k2 = rhs(t + c2 * h, y + h * a21 * f0);
+  const Vec6 k3 = rhs(t + c3 * h, y + h * (a31 * f0 + a32 * k2));
+  const Vec6 k4 = rhs(t + c4 * h, y + h * (a41 * f0 + a42 * k2 + a43 * k3));
+  const Vec6 k5 = rhs(t + c5 * h, y + h * (a51 * f0 + a52 * k2 + a53 * k3 + a54 * k4));
+  const Vec6 k6 = rhs(t + h, y + h * (a61 * f0 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5));
+  Step s;
+  s.y = y + h * (b1 * f0 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
+  s.f = rhs(t + h, s.y);
+  const Vec6 err = h * (e1 * f0 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * s.f);
+  double worst = 0.0;
+  for (int i = 0; i < 6; ++i) {
+    const double abs_tol = i < 3 ? o.abs_tol_m : o.abs_tol_m * 1e-2;
+    const double scale = abs_tol + o.rel_tol * std::max(std::abs(y[i]), std::abs(s.y[i]));
+    worst = std::max(worst, std::abs(err[i]) / scale);
+  }
+  s.error = worst;
+  return s;
+}
+
+/// The position of the cubic Hermite interpolant of (y0, f0) - (y1, f1) over h at theta in
+/// [0, 1].
+Vec3 hermite_position(const Vec6& y0, const Vec6& f0, const Vec6& y1, const Vec6& f1, double h,
+                      double theta) {
+  const double t2 = theta * theta, t3 = t2 * theta;
+  const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + theta, h01 = -2 * t3 + 3 * t2,
+               h11 = t3 - t2;
+  return h00 * y0.head<3>() + h10 * h * f0.head<3>() + h01 * y1.head<3>() + h11 * h * f1.head<3>();
+}
+
+/// theta in [0, 1] where G of the Hermite interpolant crosses zero (G(0) > 0 >= G(1)), by the
+/// Illinois variant of regula falsi.
+double hermite_root(const Vec6& y0, const Vec6& f0, const Vec6& y1, const Vec6& f1, double h,
+                    const math::Ellipsoid& shape) {
+  double lo = 0.0, hi = 1.0;
+  double g_lo = ellipsoid_function(y0.head<3>(), shape);
+  double g_hi = ellipsoid_function(y1.head<3>(), shape);
+  int side = 0;
+  double theta = 1.0;
+  for (int i = 0; i < 60 && hi - lo > 1e-12; ++i) {
+    theta = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+    const double g = ellipsoid_function(hermite_position(y0, f0, y1, f1, h, theta), shape);
+    if (g > 0) {
+      lo = theta, g_lo = g;
+      if (side == -1) g_hi *= 0.5;
+      side = -1;
+    } else {
+      hi = theta, g_hi = g;
+      if (side == 1) g_lo *= 0.5;
+      side = 1;
+    }
+    if (g == 0.0) break;
+  }
+  return theta;
+}
+
+/// Newton steps on G(r + v dt + a dt^2 / 2) = 0 from a state close to the crossing; returns the
+/// state at the root.
+BallisticState newton_to_surface(const BallisticState& s, const Vec3& a,
+                                 const math::Ellipsoid& shape) {
+  const double a2 = shape.a_m * shape.a_m, b2 = shape.b_m() * shape.b_m();
+  double dt = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    const Vec3 r = s.r_eci_m + s.v_eci_m_s * dt + 0.5 * a * dt * dt;
+    const Vec3 v = s.v_eci_m_s + a * dt;
+    const double g = ellipsoid_function(r, shape);
+    const double dg = 2 * (r.x() * v.x() + r.y() * v.y()) / a2 + 2 * r.z() * v.z() / b2;
+    if (dg == 0.0) break;
+    dt -= g / dg;
+  }
+  return {s.t_s + dt, s.r_eci_m + s.v_eci_m_s * dt + 0.5 * a * dt * dt, s.v_eci_m_s + a * dt};
+}
+
+BallisticState to_state(double t, const Vec6& y) {
+  return {t, y.head<3>(), y.tail<3>()};
+}
+
+/// The crossing inside the accepted step (t0, y0, f0) -> (t0 + h, y1, f1).
+BallisticState locate_crossing(Rhs& rhs, double t0, const Vec6& y0, const Vec6& f0, const Vec6& y1,
+                               const Vec6& f1, double h, const BallisticOptions& o) {
+  const double theta = hermite_root(y0, f0, y1, f1, h, rhs.env.shape);
+  const double h_root = theta * h;
+  const Step near = h_root > 0 ? dp_step(rhs, t0, y0, f0, h_root, o) : Step{y0, f0, 0.0};
+  return newton_to_surface(to_state(t0 + h_root, near.y), near.f.tail<3>(), rhs.env.shape);
+}
+
+}  // namespace
+
+DragModel::~DragModel() = default;
+
+double ellipsoid_function(const Vec3& r, const math::Ellipsoid& shape) {
+  const double a = shape.a_m, b = shape.b_m();
+  return (r.x() * r.x() + r.y() * r.y()) / (a * a) + r.z() * r.z() / (b * b) - 1.0;
+}
+
+Vec3 ballistic_acceleration(const BallisticEnvironment& env, const DragModel* drag, double mass_kg,
+                            double t_s, const Vec3& r, const Vec3& v) {
+  Vec3 acc = env.gravity->acceleration(r);
+  if (drag == nullptr || env.atmosphere == nullptr || mass_kg <= 0) return acc;
+  // Altitude and latitude do not depend on the rotation about z: the geodetic frame of the
+  // ECI position is the local frame turned by the rotation angle, which the wind needs.
+  const math::GeodeticFrame frame = math::geodetic_frame_from_ecef(r, env.shape);
+  const double alt = frame.position.alt_m;
+  const env::Atmosphere& atm = *env.atmosphere;
+  if (alt > atm.max_altitude_m() && !atm.vacuum_above_top()) return acc;
+  const env::AtmosphereSample air = atm.at(std::max(alt, atm.min_altitude_m()));
+  if (!(air.density_kg_m3 > 0)) return acc;
+  Vec3 v_air = v - Vec3(0, 0, env.rotation_rate_rad_s).cross(r);
+  if (env.wind != nullptr) {
+    const Mat3 c_ned_eci =
+        math::dcm_ned_from_ecef(frame.sin_lat, frame.cos_lat, frame.sin_lon, frame.cos_lon);
+    v_air -= c_ned_eci.transpose() * env.wind->velocity_ned_m_s(alt, t_s);
+  }
+  const double speed = v_air.norm();
+  if (speed == 0.0) return acc;
+  double sound = air.speed_of_sound_m_s;
+  if (!std::isfinite(sound)) {
+    sound = env::ideal_gas_speed_of_sound_m_s(air.temperature_k, air.molecular_weight_kg_kmol);
+  }
+  AirState state;
+  state.airspeed_m_s = speed;
+  state.qbar_pa = 0.5 * air.density_kg_m3 * speed * speed;
+  state.mach = std::isfinite(sound) && sound > 0 ? speed / sound : 0.0;
+  state.altitude_m = alt;
+  const double drag_n = state.qbar_pa * drag->drag_area_m2(state);
+  return acc - (drag_n / (mass_kg * speed)) * v_air;
+}
+
+GroundCrossing fly_to_ground(const BallisticEnvironment& env, const BallisticState& start,
+                             double mass_kg, const DragModel* drag, const BallisticOptions& o,
+                             std::vector<BallisticState>* track) {
+  Rhs rhs{env, drag, mass_kg};
+  GroundCrossing out;
+  double t = start.t_s;
+  Vec6 y;
+  y << start.r_eci_m, start.v_eci_m_s;
+  if (track != nullptr) track->push_back(start);
+  if (ellipsoid_function(start.r_eci_m, env.shape) <= 0.0) {
+    out.reached = true;
+    out.state = start;
+    return out;
+  }
+  Vec6 f = rhs(t, y);
+  double h = o.first_step_s;
+  const double t_end = start.t_s + o.max_duration_s;
+  while (t < t_end) {
+    h = std::min({h, o.max_step_s, t_end - t});
+    const Step s = dp_step(rhs, t, y, f, h, o);
+    const double grow = s.error > 0 ? 0.9 * std::pow(s.error, -0.2) : 5.0;
+    if (s.error > 1.0 && h > 1e-6) {
+      h *= std::max(0.2, grow);
+      continue;
+    }
+    ++out.steps;
+    if (ellipsoid_function(s.y.head<3>(), env.shape) <= 0.0) {
+      out.reached = true;
+      out.state = locate_crossing(rhs, t, y, f, s.y, s.f, h, o);
+      if (track != nullptr) track->push_back(out.state);
+      out.evaluations = rhs.evaluations;
+      return out;
+    }
+    t += h;
+    y = s.y;
+    f = s.f;
+    if (track != nullptr) track->push_back(to_state(t, y));
+    h *= std::clamp(grow, 0.2, 5.0);
+  }
+  out.state = to_state(t, y);
+  out.evaluations = rhs.evaluations;
+  return out;
+}
+
+}  // namespace simspace::safety

@@ -1,0 +1,151 @@
+#include "simspace/safety/range_safety.hpp"
+
+#include <algorithm>
+
+#include "simspace/core/error.hpp"
+#include "simspace/math/frames.hpp"
+#include "simspace/safety/drag_models.hpp"
+#include "simspace/sim/trajectory.hpp"
+
+namespace simspace::safety {
+namespace {
+
+/// Column indices a row state needs, looked up once.
+struct RowColumns {
+  std::size_t t = sim::column_index("t");
+  std::size_t eci_x = sim::column_index("eci_x");
+  std::size_t lat = sim::column_index("latitude");
+  std::size_t lon = sim::column_index("longitude");
+  std::size_t v_north = sim::column_index("v_north");
+  std::size_t mass = sim::column_index("mass");
+};
+
+/// The aerodynamic model of phase `phase` or of the latest earlier phase with one.
+const vehicle::AeroModel* aero_model_up_to(const sim::MissionConfig& m, std::size_t phase) {
+  for (std::size_t p = std::min(phase + 1, m.phases.size()); p-- > 0;) {
+    if (m.phases[p].aero) return m.phases[p].aero.get();
+  }
+  return nullptr;
+}
+
+/// A part's mass at separation from the checkpoint state x [kg].
+double part_mass_kg(const sim::MissionConfig& m, const vehicle::Vehicle::Part& part, const VecX& x,
+                    int propellant_offset) {
+  const vehicle::Vehicle& veh = *m.vehicle;
+  if (part.kind == vehicle::Vehicle::Part::Kind::item) return veh.item(part.index).mass.mass_kg;
+  const double left = x[propellant_offset + static_cast<int>(part.index)];
+  return veh.stage(part.index).dry.mass_kg + std::max(0.0, left);
+}
+
+/// The reference area a part flies with: its own, or the default (debris.hpp).
+double part_area_m2(const sim::MissionConfig& m, const DebrisConfig& debris, std::size_t phase) {
+  if (debris.reference_area_m2) return *debris.reference_area_m2;
+  const vehicle::AeroModel* aero = aero_model_up_to(m, phase == 0 ? 0 : phase - 1);
+  const double s = aero != nullptr ? reference_area_m2(*aero) : 0.0;
+  return s > 0 ? s : k_fallback_reference_area_m2;
+}
+
+}  // namespace
+
+BallisticEnvironment ballistic_environment(const sim::EnvironmentConfig& env) {
+  BallisticEnvironment b;
+  b.gravity = env.gravity.get();
+  b.atmosphere = env.atmosphere.get();
+  b.wind = env.wind.get();
+  b.shape = env.shape;
+  b.rotation_rate_rad_s = env.rotation_rate_rad_s;
+  b.rotation_angle_at_epoch_rad = env.rotation_angle_at_epoch_rad;
+  b.mu_m3_s2 = env.mu_m3_s2;
+  return b;
+}
+
+BallisticState row_state(const sim::MissionConfig& mission, const std::vector<double>& row) {
+  static const RowColumns k;
+  const auto& env = mission.environment;
+  const double t = row[k.t];
+  const Vec3 r_eci(row[k.eci_x], row[k.eci_x + 1], row[k.eci_x + 2]);
+  const Vec3 v_ned(row[k.v_north], row[k.v_north + 1], row[k.v_north + 2]);
+  const Vec3 v_ecef = math::dcm_ned_from_ecef(row[k.lat], row[k.lon]).transpose() * v_ned;
+  const double era =
+      math::earth_rotation_angle_rad(t, env.rotation_rate_rad_s, env.rotation_angle_at_epoch_rad);
+  const Vec3 v_eci = math::dcm_ecef_from_eci(era).transpose() * v_ecef +
+                     Vec3(0, 0, env.rotation_rate_rad_s).cross(r_eci);
+  return {t, r_eci, v_eci};
+}
+
+std::vector<IipSample> vacuum_iip_trace(const ImpactPredictor& predictor,
+                                        const sim::MissionConfig& mission,
+                                        const sim::Trajectory& trajectory) {
+  std::vector<IipSample> out;
+  out.reserve(trajectory.rows.size());
+  for (const auto& row : trajectory.rows) {
+    const BallisticState s = row_state(mission, row);
+    out.push_back({s.t_s, predictor.vacuum(s)});
+  }
+  return out;
+}
+
+std::vector<IipSample> drag_iip_trace(const ImpactPredictor& predictor,
+                                      const sim::MissionConfig& mission,
+                                      const sim::Trajectory& trajectory) {
+  static const RowColumns k;
+  std::vector<IipSample> out;
+  out.reserve(trajectory.rows.size());
+  for (std::size_t i = 0; i < trajectory.rows.size(); ++i) {
+    const auto& row = trajectory.rows[i];
+    const BallisticState s = row_state(mission, row);
+    const vehicle::AeroModel* aero = aero_model_up_to(mission, trajectory.phase_of_row[i]);
+    if (aero == nullptr) {
+      out.push_back({s.t_s, predictor.vacuum(s)});
+      continue;
+    }
+    const AxialDrag drag(*aero);
+    out.push_back({s.t_s, predictor.with_drag(s, row[k.mass], drag)});
+  }
+  return out;
+}
+
+std::vector<PartImpact> fly_jettisoned_parts(const ImpactPredictor& predictor,
+                                             const sim::MissionConfig& mission,
+                                             const sim::RunResult& result,
+                                             const RangeSafetyConfig& config) {
+  const int propellant_offset = 6 + (mission.simulation.dof == sim::Dof::six ? 7 : 0);
+  std::vector<PartImpact> out;
+  for (const sim::PhaseCheckpoint& cp : result.checkpoints) {
+    const sim::PhaseConfig& phase = mission.phases.at(cp.phase);
+    for (const std::string& name : phase.jettison) {
+      PartImpact p;
+      p.part = name;
+      p.phase = phase.name;
+      p.debris = config.debris_of(name);
+      p.reference_area_m2 = part_area_m2(mission, p.debris, cp.phase);
+      p.mass_kg = part_mass_kg(mission, mission.vehicle->part(name), cp.x, propellant_offset);
+      p.separation_time_s = cp.t_s;
+      p.separation = {cp.t_s, cp.x.segment<3>(0), cp.x.segment<3>(3)};
+      const DebrisDrag drag(p.debris, p.reference_area_m2);
+      p.impact = predictor.fly(p.separation, p.mass_kg, &drag, &p.track);
+      if (config.footprint) p.footprint = part_footprint(predictor, p);
+      out.push_back(std::move(p));
+    }
+  }
+  return out;
+}
+
+RangeSafetyResult analyse_run(const sim::MissionConfig& mission, const sim::RunResult& result,
+                              const RangeSafetyConfig& config) {
+  RangeSafetyResult out;
+  if (!config.enabled) return out;
+  const ImpactPredictor predictor(ballistic_environment(mission.environment), mission.launch.site);
+  if (config.iip_vacuum) out.iip_vacuum = vacuum_iip_trace(predictor, mission, result.trajectory);
+  if (config.iip_drag) out.iip_drag = drag_iip_trace(predictor, mission, result.trajectory);
+  if (config.impacts) {
+    if (result.checkpoints.empty() && !mission.phases.empty()) {
+      throw InputError("range_safety.impacts",
+                       "the run kept no phase checkpoints (RunOptions::keep_checkpoints)");
+    }
+    out.impacts = fly_jettisoned_parts(predictor, mission, result, config);
+  }
+  return out;
+}
+
+}  // namespace simspace::safety
