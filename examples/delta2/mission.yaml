@@ -113,3 +113,10 @@ phases:
     ignite: [aj10]
     guidance: {hold_attitude: phase_start}
     end: {time_in_phase: 37 s}
+
+# Range safety (docs/range-safety.md): the vacuum IIP of every trajectory row and the ballistic
+# flights of the nine boosters, the core and the fairing (their `debris:` drag is in
+# vehicle.yaml) to impacts.csv, summary.json and ground_track.geojson / .kml.
+range_safety:
+  iip: {vacuum: true, drag: true}
+  impacts: true

@@ -17,9 +17,16 @@
 
 # One thrust curve per kind, written at its first booster (YAML anchor) and aliased after.
 
+# Debris drag (`debris:`, docs/vehicle.md and docs/range-safety.md), ESTIMATED, not Delta II
+# data: a spent stage tumbles, so its reference area is its mean projected area over all
+# orientations, a quarter of its surface area (Cauchy's formula for a convex body): a GEM-40
+# (1.02 m x 11 m) 9.2 m^2, the core (2.44 m x 26 m) 52 m^2; the fairing's half-shells (~68 m^2
+# of shell) are plates, half their area, 34 m^2. The tumbling-cylinder C_D(M) is an engineering
+# shape (0.75 subsonic, a transonic rise to ~1.1, ~1 hypersonic); the shells take 1.2.
 vehicle:
   stages:
     - name: gem_air_1
+      debris: {reference_area: 9.2 m^2, drag: {mach: [0, 0.6, 1.0, 1.5, 3, 10], cd: [0.75, 0.8, 1.05, 1.1, 1.0, 0.95]}}
       dry:  {mass: 1315 kg, cg: {x: 5.8 m, y: 1.73 m, z: 0.0 m},
              inertia: {xx: 342.0 kg*m^2, yy: 13431 kg*m^2, zz: 13431 kg*m^2}}
       propellant: {mass: 11765 kg, cg: {x: 5.3 m, y: 1.73 m, z: 0.0 m},
@@ -33,6 +40,7 @@ vehicle:
           nozzle_exit_area: 0.75 m^2
           thrust_point: {x: 0 m, y: 1.73 m, z: 0.0 m}
     - name: gem_air_2
+      debris: {reference_area: 9.2 m^2, drag: {mach: [0, 0.6, 1.0, 1.5, 3, 10], cd: [0.75, 0.8, 1.05, 1.1, 1.0, 0.95]}}
       dry:  {mass: 1315 kg, cg: {x: 5.8 m, y: -0.865 m, z: 1.498 m},
              inertia: {xx: 342.0 kg*m^2, yy: 13431 kg*m^2, zz: 13431 kg*m^2}}
       propellant: {mass: 11765 kg, cg: {x: 5.3 m, y: -0.865 m, z: 1.498 m},
@@ -44,6 +52,7 @@ vehicle:
           nozzle_exit_area: 0.75 m^2
           thrust_point: {x: 0 m, y: -0.865 m, z: 1.498 m}
     - name: gem_air_3
+      debris: {reference_area: 9.2 m^2, drag: {mach: [0, 0.6, 1.0, 1.5, 3, 10], cd: [0.75, 0.8, 1.05, 1.1, 1.0, 0.95]}}
       dry:  {mass: 1315 kg, cg: {x: 5.8 m, y: -0.865 m, z: -1.498 m},
              inertia: {xx: 342.0 kg*m^2, yy: 13431 kg*m^2, zz: 13431 kg*m^2}}
       propellant: {mass: 11765 kg, cg: {x: 5.3 m, y: -0.865 m, z: -1.498 m},
@@ -55,6 +64,7 @@ vehicle:
           nozzle_exit_area: 0.75 m^2
           thrust_point: {x: 0 m, y: -0.865 m, z: -1.498 m}
     - name: gem_a1
+      debris: {reference_area: 9.2 m^2, drag: {mach: [0, 0.6, 1.0, 1.5, 3, 10], cd: [0.75, 0.8, 1.05, 1.1, 1.0, 0.95]}}
       dry:  {mass: 1315 kg, cg: {x: 5.8 m, y: 1.325 m, z: 1.112 m},
              inertia: {xx: 342.0 kg*m^2, yy: 13431 kg*m^2, zz: 13431 kg*m^2}}
       propellant: {mass: 11765 kg, cg: {x: 5.3 m, y: 1.325 m, z: 1.112 m},
@@ -68,6 +78,7 @@ vehicle:
           nozzle_exit_area: 0.52 m^2
           thrust_point: {x: 0 m, y: 1.325 m, z: 1.112 m}
     - name: gem_a2
+      debris: {reference_area: 9.2 m^2, drag: {mach: [0, 0.6, 1.0, 1.5, 3, 10], cd: [0.75, 0.8, 1.05, 1.1, 1.0, 0.95]}}
       dry:  {mass: 1315 kg, cg: {x: 5.8 m, y: -1.626 m, z: 0.592 m},
              inertia: {xx: 342.0 kg*m^2, yy: 13431 kg*m^2, zz: 13431 kg*m^2}}
       propellant: {mass: 11765 kg, cg: {x: 5.3 m, y: -1.626 m, z: 0.592 m},
@@ -79,6 +90,7 @@ vehicle:
           nozzle_exit_area: 0.52 m^2
           thrust_point: {x: 0 m, y: -1.626 m, z: 0.592 m}
     - name: gem_a3
+      debris: {reference_area: 9.2 m^2, drag: {mach: [0, 0.6, 1.0, 1.5, 3, 10], cd: [0.75, 0.8, 1.05, 1.1, 1.0, 0.95]}}
       dry:  {mass: 1315 kg, cg: {x: 5.8 m, y: 0.3 m, z: -1.704 m},
              inertia: {xx: 342.0 kg*m^2, yy: 13431 kg*m^2, zz: 13431 kg*m^2}}
       propellant: {mass: 11765 kg, cg: {x: 5.3 m, y: 0.3 m, z: -1.704 m},
@@ -90,6 +102,7 @@ vehicle:
           nozzle_exit_area: 0.52 m^2
           thrust_point: {x: 0 m, y: 0.3 m, z: -1.704 m}
     - name: gem_b1
+      debris: {reference_area: 9.2 m^2, drag: {mach: [0, 0.6, 1.0, 1.5, 3, 10], cd: [0.75, 0.8, 1.05, 1.1, 1.0, 0.95]}}
       dry:  {mass: 1315 kg, cg: {x: 5.8 m, y: 0.3 m, z: 1.704 m},
              inertia: {xx: 342.0 kg*m^2, yy: 13431 kg*m^2, zz: 13431 kg*m^2}}
       propellant: {mass: 11765 kg, cg: {x: 5.3 m, y: 0.3 m, z: 1.704 m},
@@ -101,6 +114,7 @@ vehicle:
           nozzle_exit_area: 0.52 m^2
           thrust_point: {x: 0 m, y: 0.3 m, z: 1.704 m}
     - name: gem_b2
+      debris: {reference_area: 9.2 m^2, drag: {mach: [0, 0.6, 1.0, 1.5, 3, 10], cd: [0.75, 0.8, 1.05, 1.1, 1.0, 0.95]}}
       dry:  {mass: 1315 kg, cg: {x: 5.8 m, y: -1.626 m, z: -0.592 m},
              inertia: {xx: 342.0 kg*m^2, yy: 13431 kg*m^2, zz: 13431 kg*m^2}}
       propellant: {mass: 11765 kg, cg: {x: 5.3 m, y: -1.626 m, z: -0.592 m},
@@ -112,6 +126,7 @@ vehicle:
           nozzle_exit_area: 0.52 m^2
           thrust_point: {x: 0 m, y: -1.626 m, z: -0.592 m}
     - name: gem_b3
+      debris: {reference_area: 9.2 m^2, drag: {mach: [0, 0.6, 1.0, 1.5, 3, 10], cd: [0.75, 0.8, 1.05, 1.1, 1.0, 0.95]}}
       dry:  {mass: 1315 kg, cg: {x: 5.8 m, y: 1.325 m, z: -1.112 m},
              inertia: {xx: 342.0 kg*m^2, yy: 13431 kg*m^2, zz: 13431 kg*m^2}}
       propellant: {mass: 11765 kg, cg: {x: 5.3 m, y: 1.325 m, z: -1.112 m},
@@ -125,6 +140,7 @@ vehicle:
     # Core (Thor XLT-C first stage, "Extra Long Tank"): 96.1 t of LOX/RP-1, one RS-27A with its
     # verniers, 26 m long, 2.44 m diameter.
     - name: core
+      debris: {reference_area: 52 m^2, drag: {mach: [0, 0.6, 1.0, 1.5, 3, 10], cd: [0.75, 0.8, 1.05, 1.1, 1.0, 0.95]}}
       dry:  {mass: 5680 kg, cg: {x: 10.5 m},           # tank structure, engine, interstage
              inertia: {xx: 8454 kg*m^2, yy: 324200 kg*m^2, zz: 324200 kg*m^2}}  # shell L 26 m, r 1.22 m
       propellant: {mass: 96120 kg, cg: {x: 12.5 m},    # LOX over RP-1, 3-24 m
@@ -156,7 +172,8 @@ vehicle:
        inertia: {xx: 1000 kg*m^2, yy: 1500 kg*m^2, zz: 1500 kg*m^2}}
     # 10 ft composite fairing: thin shell, r 1.5 m, L 8.5 m.
     - {name: fairing, mass: 840 kg, cg: {x: 34.0 m},
-       inertia: {xx: 1890 kg*m^2, yy: 6000 kg*m^2, zz: 6000 kg*m^2}}
+       inertia: {xx: 1890 kg*m^2, yy: 6000 kg*m^2, zz: 6000 kg*m^2},
+       debris: {reference_area: 34 m^2, drag_coefficient: 1.2}}
 
   # Aerodynamics (the paper's rocket model; reference: the 2.44 m core, 4.676 m^2). ESTIMATED:
   # the axial-force shape of a blunt-nosed launcher (subsonic ~0.35, transonic peak near

@@ -33,9 +33,17 @@
 # integral is propellant mass x vacuum Isp x g0 (the motor model derives the mass flow from
 # the curve, so the mean vacuum Isp of each motor is exactly the [S4] value).
 
+# Debris drag (`debris:`, docs/vehicle.md and docs/range-safety.md), ESTIMATED, not SLV-3
+# data: a spent stage tumbles, so its reference area is its mean projected area over all
+# orientations, a quarter of its surface area (Cauchy's formula for a convex body): stage 1
+# (1 m x 10 m) 8.25 m^2, stage 2 (1 m x 6.2 m) 5.26 m^2, stage 3 (0.9 m x 2.8 m) 2.30 m^2;
+# the heat shield's two half-shells (~6 m^2 of shell) are plates, half their area, 3 m^2. The
+# tumbling-cylinder C_D(M) is an engineering shape (0.75 subsonic, a transonic rise to ~1.1,
+# ~1 hypersonic); the shells take a constant 1.2.
 vehicle:
   stages:
     - name: stage1
+      debris: {reference_area: 8.25 m^2, drag: {mach: [0, 0.6, 1.0, 1.5, 3, 10], cd: [0.75, 0.8, 1.05, 1.1, 1.0, 0.95]}}
       # 8.6 t of propellant: 253 s [S4] x 8.6 t x g0 / 49 s = 435 kN mean, in line with the
       # 455 kN lift-off thrust [S3]; 13 t total [S2] less 8.6 t leaves 4.4 t for stages 2-4.
       dry:  {mass: 2390 kg, cg: {x: 4.3 m},             # steel case, nozzle, SITVC, fins, skirt
@@ -54,6 +62,7 @@ vehicle:
           nozzle_exit_area: 0.47 m^2                     # estimated, exit diameter 0.77 m
           thrust_point: {x: 0 m}
     - name: stage2
+      debris: {reference_area: 5.26 m^2, drag: {mach: [0, 0.6, 1.0, 1.5, 3, 10], cd: [0.75, 0.8, 1.05, 1.1, 1.0, 0.95]}}
       dry:  {mass: 1000 kg, cg: {x: 12.6 m},            # steel case, interstage, RCS
              inertia: {xx: 250 kg*m^2, yy: 3328 kg*m^2, zz: 3328 kg*m^2}}          # L 6.2 m, r 0.5 m
       propellant: {mass: 3150 kg, cg: {x: 13.3 m},      # grain L 3.6 m, ro 0.49 m, ri 0.12 m
@@ -69,6 +78,7 @@ vehicle:
           nozzle_exit_area: 0.2 m^2                      # estimated; ignites above 40 km
           thrust_point: {x: 10.3 m}
     - name: stage3
+      debris: {reference_area: 2.30 m^2, drag: {mach: [0, 0.6, 1.0, 1.5, 3, 10], cd: [0.75, 0.8, 1.05, 1.1, 1.0, 0.95]}}
       dry:  {mass: 300 kg, cg: {x: 17.3 m},             # FRP case [S6], interstage, RCS
              inertia: {xx: 60.8 kg*m^2, yy: 226.4 kg*m^2, zz: 226.4 kg*m^2}}       # L 2.8 m, r 0.45 m
       propellant: {mass: 1080 kg, cg: {x: 17.7 m},      # grain L 1.9 m, ro 0.42 m, ri 0.1 m
@@ -102,7 +112,8 @@ vehicle:
        inertia: {xx: 1.8 kg*m^2, yy: 2.5 kg*m^2, zz: 2.5 kg*m^2}}
     # Heat shield (payload fairing) [S5, S6]: mass estimated; ogive 18.9-22.0 m.
     - {name: heat_shield, mass: 120 kg, cg: {x: 20.6 m},
-       inertia: {xx: 24.3 kg*m^2, yy: 108.2 kg*m^2, zz: 108.2 kg*m^2}}
+       inertia: {xx: 24.3 kg*m^2, yy: 108.2 kg*m^2, zz: 108.2 kg*m^2},
+       debris: {reference_area: 3 m^2, drag_coefficient: 1.2}}
   # Lift-off mass 17,022 kg (17 t [S1, S2]; 17,610 kg in [S3]), lift-off cg 8.25 m.
 
   # Aerodynamics: the paper's rocket model (axial force, normal-force slope, centre of pressure;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "simspace/math/frames.hpp"
 
@@ -23,6 +24,10 @@ constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a
 constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784,
                  b6 = 11.0 / 84;
 // b - b_hat (the embedded fourth-order solution), the error estimate's weights.
+// The continuous extension of dopri5 (Hairer, Norsett & Wanner, §II.6, and their dopri5.f).
+constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
+                 d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
+                 d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
 constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
                  e6 = 22.0 / 525, e7 = -1.0 / 40;
 }  // namespace dp
@@ -49,6 +54,7 @@ struct Step {
   Vec6 y;
   Vec6 f;
   double error = 0.0;
+  Vec6 dense;  ///< h (d1 f0 + d3 k3 + ... + d7 f1), the last term of the continuous extension
 };
 
 Step dp_step(Rhs& rhs, double t, const Vec6& y, const Vec6& f0, double h,
@@ -70,31 +76,34 @@ Step dp_step(Rhs& rhs, double t, const Vec6& y, const Vec6& f0, double h,
     worst = std::max(worst, std::abs(err[i]) / scale);
   }
   s.error = worst;
+  s.dense = h * (d1 * f0 + d3 * k3 + d4 * k4 + d5 * k5 + d6 * k6 + d7 * s.f);
   return s;
 }
 
-/// The position of the cubic Hermite interpolant of (y0, f0) - (y1, f1) over h at theta in
-/// [0, 1].
-Vec3 hermite_position(const Vec6& y0, const Vec6& f0, const Vec6& y1, const Vec6& f1, double h,
-                      double theta) {
-  const double t2 = theta * theta, t3 = t2 * theta;
-  const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + theta, h01 = -2 * t3 + 3 * t2,
-               h11 = t3 - t2;
-  return h00 * y0.head<3>() + h10 * h * f0.head<3>() + h01 * y1.head<3>() + h11 * h * f1.head<3>();
+/// The state at theta in [0, 1] of the step from (y0, f0) to `s` of size h, by the continuous
+/// extension (fourth order) of the Dormand-Prince pair:
+///   y(theta) = y0 + theta (q1 + (1 - theta) (q2 + theta (q3 + (1 - theta) q4))),
+/// q1 = y1 - y0, q2 = h f0 - q1, q3 = q1 - h f1 - q2, q4 = h sum d_i k_i.
+Vec6 dense_state(const Vec6& y0, const Vec6& f0, const Step& s, double h, double theta) {
+  const Vec6 q1 = s.y - y0;
+  const Vec6 q2 = h * f0 - q1;
+  const Vec6 q3 = q1 - h * s.f - q2;
+  const double u = 1.0 - theta;
+  return y0 + theta * (q1 + u * (q2 + theta * (q3 + u * s.dense)));
 }
 
-/// theta in [0, 1] where G of the Hermite interpolant crosses zero (G(0) > 0 >= G(1)), by the
-/// Illinois variant of regula falsi.
-double hermite_root(const Vec6& y0, const Vec6& f0, const Vec6& y1, const Vec6& f1, double h,
-                    const math::Ellipsoid& shape) {
+/// theta in [0, 1] where G of the continuous extension crosses zero (G(0) > 0 >= G(1)), by
+/// the Illinois variant of regula falsi.
+double crossing_fraction(const Vec6& y0, const Vec6& f0, const Step& s, double h,
+                         const math::Ellipsoid& shape) {
   double lo = 0.0, hi = 1.0;
   double g_lo = ellipsoid_function(y0.head<3>(), shape);
-  double g_hi = ellipsoid_function(y1.head<3>(), shape);
+  double g_hi = ellipsoid_function(s.y.head<3>(), shape);
   int side = 0;
   double theta = 1.0;
   for (int i = 0; i < 60 && hi - lo > 1e-12; ++i) {
     theta = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
-    const double g = ellipsoid_function(hermite_position(y0, f0, y1, f1, h, theta), shape);
+    const double g = ellipsoid_function(dense_state(y0, f0, s, h, theta).head<3>(), shape);
     if (g > 0) {
       lo = theta, g_lo = g;
       if (side == -1) g_hi *= 0.5;
@@ -126,17 +135,31 @@ BallisticState newton_to_surface(const BallisticState& s, const Vec3& a,
   return {s.t_s + dt, s.r_eci_m + s.v_eci_m_s * dt + 0.5 * a * dt * dt, s.v_eci_m_s + a * dt};
 }
 
+/// An upper bound for a vacuum step that need not reach far below the surface: descending, 1.5
+/// times the time to fall the altitude at the present vertical speed (altitude ~ a G / 2 for
+/// small G), at least 1 s; infinity when climbing. A step ending deep inside the earth would
+/// spend accuracy (and rejected steps) on an arc that is never used. Not for flights with drag,
+/// whose descent slows: there it would only shorten the steps.
+double time_to_surface_bound_s(const Vec6& y, const math::Ellipsoid& shape) {
+  const Vec3 r = y.head<3>(), v = y.tail<3>();
+  const double radial_speed = r.dot(v) / r.norm();
+  if (radial_speed >= 0) return std::numeric_limits<double>::infinity();
+  const double alt_m = 0.5 * shape.a_m * ellipsoid_function(r, shape);
+  return std::max(1.0, 1.5 * alt_m / -radial_speed);
+}
+
 BallisticState to_state(double t, const Vec6& y) {
   return {t, y.head<3>(), y.tail<3>()};
 }
 
-/// The crossing inside the accepted step (t0, y0, f0) -> (t0 + h, y1, f1).
-BallisticState locate_crossing(Rhs& rhs, double t0, const Vec6& y0, const Vec6& f0, const Vec6& y1,
-                               const Vec6& f1, double h, const BallisticOptions& o) {
-  const double theta = hermite_root(y0, f0, y1, f1, h, rhs.env.shape);
-  const double h_root = theta * h;
-  const Step near = h_root > 0 ? dp_step(rhs, t0, y0, f0, h_root, o) : Step{y0, f0, 0.0};
-  return newton_to_surface(to_state(t0 + h_root, near.y), near.f.tail<3>(), rhs.env.shape);
+/// The crossing inside the accepted step (t0, y0, f0) -> (t0 + h, s): the root of G on the
+/// continuous extension, then Newton on the local Taylor expansion from there.
+BallisticState locate_crossing(Rhs& rhs, double t0, const Vec6& y0, const Vec6& f0, const Step& s,
+                               double h) {
+  const double theta = crossing_fraction(y0, f0, s, h, rhs.env.shape);
+  const double t = t0 + theta * h;
+  const Vec6 y = dense_state(y0, f0, s, h, theta);
+  return newton_to_surface(to_state(t, y), rhs(t, y).tail<3>(), rhs.env.shape);
 }
 
 }  // namespace
@@ -200,16 +223,19 @@ GroundCrossing fly_to_ground(const BallisticEnvironment& env, const BallisticSta
   const double t_end = start.t_s + o.max_duration_s;
   while (t < t_end) {
     h = std::min({h, o.max_step_s, t_end - t});
+    if (drag == nullptr) h = std::min(h, time_to_surface_bound_s(y, env.shape));
     const Step s = dp_step(rhs, t, y, f, h, o);
-    const double grow = s.error > 0 ? 0.9 * std::pow(s.error, -0.2) : 5.0;
+    // The step factor 0.9 err^(-1/4): the fifth-order controller's exponent 1/5 rounded to
+    // 1/4, which two square roots give (cheaper than pow; a little more cautious when growing).
+    const double grow = s.error > 0 ? 0.9 / std::sqrt(std::sqrt(s.error)) : 5.0;
     if (s.error > 1.0 && h > 1e-6) {
       h *= std::max(0.2, grow);
       continue;
     }
-    ++out.steps;
+    if (out.steps++ == 0) out.first_step_s = h;
     if (ellipsoid_function(s.y.head<3>(), env.shape) <= 0.0) {
       out.reached = true;
-      out.state = locate_crossing(rhs, t, y, f, s.y, s.f, h, o);
+      out.state = locate_crossing(rhs, t, y, f, s, h);
       if (track != nullptr) track->push_back(out.state);
       out.evaluations = rhs.evaluations;
       return out;
@@ -218,7 +244,7 @@ GroundCrossing fly_to_ground(const BallisticEnvironment& env, const BallisticSta
     y = s.y;
     f = s.f;
     if (track != nullptr) track->push_back(to_state(t, y));
-    h *= std::clamp(grow, 0.2, 5.0);
+    h *= std::clamp(grow, 0.2, 2.0);
   }
   out.state = to_state(t, y);
   out.evaluations = rhs.evaluations;

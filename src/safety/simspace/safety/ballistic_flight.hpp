@@ -15,9 +15,9 @@
 /// Integrator: the Dormand-Prince 5(4) pair (Dormand & Prince, J. Comp. Appl. Math. 6, 1980;
 /// Hairer, Norsett & Wanner, Solving ODEs I, table II.5.2) with the standard step control
 /// (ibid. II.4), on a fixed-size state; the crossing is bracketed by the accepted steps,
-/// estimated on the step's cubic Hermite interpolant of (r, v), and refined by one integration
-/// step to that estimate followed by Newton steps on G along the local Taylor expansion
-/// r + v dt + a dt^2 / 2. Allocation-free unless a track is asked for.
+/// located on the step's continuous extension (the pair's fourth-order dense output, ibid.
+/// II.6) by regula falsi, and refined by Newton steps on G along the local Taylor expansion
+/// r + v dt + a dt^2 / 2 from there. Allocation-free unless a track is asked for.
 
 #include <vector>
 
@@ -66,19 +66,20 @@ struct BallisticState {
 
 /// Step control of a ballistic flight.
 struct BallisticOptions {
-  double rel_tol = 1e-10;         ///< relative error per step [-]
-  double abs_tol_m = 1e-2;        ///< absolute error per step, position [m] (velocity: /100 s)
-  double first_step_s = 5.0;      ///< first step tried [s]
-  double max_step_s = 200.0;      ///< largest step [s]
+  double rel_tol = 3e-10;         ///< relative error per step [-]
+  double abs_tol_m = 1e-1;        ///< absolute error per step, position [m] (velocity: /100 s)
+  double first_step_s = 100.0;    ///< first step tried [s]
+  double max_step_s = 1000.0;     ///< largest step [s]
   double max_duration_s = 2.0e4;  ///< the flight gives up (no crossing) after this [s]
 };
 
 /// Where a ballistic flight ended.
 struct GroundCrossing {
-  bool reached = false;  ///< the ellipsoid was crossed within max_duration_s
-  BallisticState state;  ///< at the crossing (or where the flight gave up)
-  int steps = 0;         ///< accepted steps
-  int evaluations = 0;   ///< acceleration evaluations
+  bool reached = false;       ///< the ellipsoid was crossed within max_duration_s
+  BallisticState state;       ///< at the crossing (or where the flight gave up)
+  int steps = 0;              ///< accepted steps
+  int evaluations = 0;        ///< acceleration evaluations
+  double first_step_s = 0.0;  ///< size of the first accepted step [s] (a hint for a next flight)
 };
 
 /// The ellipsoid function G(r) = (x^2 + y^2) / a^2 + z^2 / b^2 - 1 of header comment: < 0

@@ -36,22 +36,24 @@ bool ImpactPredictor::cannot_impact(const BallisticState& s, double& period_s) c
   return a * (1.0 - e) > env_.shape.a_m + k_orbit_margin_m;
 }
 
-ImpactPoint ImpactPredictor::vacuum(const BallisticState& state) const {
-  return fly(state, 0.0, nullptr);
+ImpactPoint ImpactPredictor::vacuum(const BallisticState& state, double* step_hint_s) const {
+  return fly(state, 0.0, nullptr, nullptr, step_hint_s);
 }
 
 ImpactPoint ImpactPredictor::with_drag(const BallisticState& state, double mass_kg,
-                                       const DragModel& drag) const {
-  return fly(state, mass_kg, &drag);
+                                       const DragModel& drag, double* step_hint_s) const {
+  return fly(state, mass_kg, &drag, nullptr, step_hint_s);
 }
 
 ImpactPoint ImpactPredictor::fly(const BallisticState& state, double mass_kg, const DragModel* drag,
-                                 std::vector<BallisticState>* track) const {
+                                 std::vector<BallisticState>* track, double* step_hint_s) const {
   double period_s = 0.0;
   if (cannot_impact(state, period_s)) return {};
   BallisticOptions o = options_;
   o.max_duration_s = std::min(o.max_duration_s, period_s);
+  if (step_hint_s != nullptr && *step_hint_s > 0) o.first_step_s = *step_hint_s;
   const GroundCrossing end = fly_to_ground(env_, state, mass_kg, drag, o, track);
+  if (step_hint_s != nullptr && end.steps > 0) *step_hint_s = end.first_step_s;
   return end.reached ? impact_of(state, end) : ImpactPoint{};
 }
 

@@ -51,12 +51,18 @@ class ImpactPredictor {
                   BallisticOptions options = {});
 
   /// The vacuum IIP of `state` (inertial position and velocity at a mission time).
-  ImpactPoint vacuum(const BallisticState& state) const;
-  /// The IIP with drag C_D S from `drag` on a body of `mass_kg` > 0.
-  ImpactPoint with_drag(const BallisticState& state, double mass_kg, const DragModel& drag) const;
-  /// The impact of a flight from `state` (null drag: vacuum); `track` as fly_to_ground.
+  /// `step_hint_s`, if given and > 0, is the first step tried, and receives the first step the
+  /// flight accepted: a trace passes it from row to row, whose flights are alike, and saves
+  /// the rejected steps of a cold start.
+  ImpactPoint vacuum(const BallisticState& state, double* step_hint_s = nullptr) const;
+  /// The IIP with drag C_D S from `drag` on a body of `mass_kg` > 0; `step_hint_s` as vacuum.
+  ImpactPoint with_drag(const BallisticState& state, double mass_kg, const DragModel& drag,
+                        double* step_hint_s = nullptr) const;
+  /// The impact of a flight from `state` (null drag: vacuum); `track` as fly_to_ground,
+  /// `step_hint_s` as vacuum.
   ImpactPoint fly(const BallisticState& state, double mass_kg, const DragModel* drag,
-                  std::vector<BallisticState>* track = nullptr) const;
+                  std::vector<BallisticState>* track = nullptr,
+                  double* step_hint_s = nullptr) const;
 
   /// True when `state` cannot come down (header comment); `period_s` receives the osculating
   /// period [s] of a bound orbit (infinity otherwise).

@@ -78,9 +78,10 @@ std::vector<IipSample> vacuum_iip_trace(const ImpactPredictor& predictor,
                                         const sim::Trajectory& trajectory) {
   std::vector<IipSample> out;
   out.reserve(trajectory.rows.size());
+  double step_hint_s = 0.0;
   for (const auto& row : trajectory.rows) {
     const BallisticState s = row_state(mission, row);
-    out.push_back({s.t_s, predictor.vacuum(s)});
+    out.push_back({s.t_s, predictor.vacuum(s, &step_hint_s)});
   }
   return out;
 }
@@ -91,16 +92,17 @@ std::vector<IipSample> drag_iip_trace(const ImpactPredictor& predictor,
   static const RowColumns k;
   std::vector<IipSample> out;
   out.reserve(trajectory.rows.size());
+  double step_hint_s = 0.0;
   for (std::size_t i = 0; i < trajectory.rows.size(); ++i) {
     const auto& row = trajectory.rows[i];
     const BallisticState s = row_state(mission, row);
     const vehicle::AeroModel* aero = aero_model_up_to(mission, trajectory.phase_of_row[i]);
     if (aero == nullptr) {
-      out.push_back({s.t_s, predictor.vacuum(s)});
+      out.push_back({s.t_s, predictor.vacuum(s, &step_hint_s)});
       continue;
     }
     const AxialDrag drag(*aero);
-    out.push_back({s.t_s, predictor.with_drag(s, row[k.mass], drag)});
+    out.push_back({s.t_s, predictor.with_drag(s, row[k.mass], drag, &step_hint_s)});
   }
   return out;
 }
