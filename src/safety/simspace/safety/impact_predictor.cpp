@@ -47,6 +47,8 @@ ImpactPoint ImpactPredictor::with_drag(const BallisticState& state, double mass_
 
 ImpactPoint ImpactPredictor::fly(const BallisticState& state, double mass_kg, const DragModel* drag,
                                  std::vector<BallisticState>* track, double* step_hint_s) const {
+  // A row of a run that failed numerically may hold NaN: no impact, rather than an exception.
+  if (!state.r_eci_m.allFinite() || !state.v_eci_m_s.allFinite()) return {};
   double period_s = 0.0;
   if (cannot_impact(state, period_s)) return {};
   BallisticOptions o = options_;

@@ -7,8 +7,8 @@
 /// No impact: a state whose osculating two-body orbit (GM of the environment) escapes
 /// (v^2/2 - mu/r >= 0), or whose perigee radius exceeds the equatorial radius by more than
 /// k_orbit_margin_m, or that does not reach the ground within one orbital period (the flight
-/// of a near orbit whose perigee dips inside the margin). Its ImpactPoint has exists = false
-/// and NaN fields.
+/// of a near orbit whose perigee dips inside the margin), and a state that is not finite (a row
+/// of a run that failed numerically). Its ImpactPoint has exists = false and NaN fields.
 
 #include <limits>
 

@@ -25,13 +25,16 @@ Vec3 cross_track_eci(const BallisticState& s, double rotation_rate_rad_s) {
   return c.norm() > 0 ? Vec3(c.normalized()) : Vec3::Zero();
 }
 
-/// Along-range (horizontal earth-relative velocity, or north) and cross-range (up x along)
-/// unit vectors at the impact, ECEF.
-std::pair<Vec3, Vec3> impact_axes(const ImpactPoint& p) {
+/// Along-range and cross-range (up x along) unit vectors at the impact, ECEF: along is the
+/// horizontal direction from the separation point (`r_sep_ecef_m`) to the impact, else that of
+/// the impact velocity, else north (a part dropped at rest).
+std::pair<Vec3, Vec3> impact_axes(const ImpactPoint& p, const Vec3& r_sep_ecef_m) {
   const Mat3 c_ned = math::dcm_ned_from_ecef(p.latitude_rad, p.longitude_rad);
   const Vec3 north = c_ned.row(0).transpose(), up = -c_ned.row(2).transpose();
-  Vec3 along = p.v_ecef_m_s - up * up.dot(p.v_ecef_m_s);
-  along = along.norm() > 1.0 ? Vec3(along.normalized()) : north;
+  auto horizontal = [&](const Vec3& w) { return Vec3(w - up * up.dot(w)); };
+  Vec3 along = horizontal(p.r_ecef_m - r_sep_ecef_m);
+  if (along.norm() < 1.0) along = horizontal(p.v_ecef_m_s);
+  along = along.norm() > 1e-3 ? Vec3(along.normalized()) : north;
   return {along, up.cross(along)};
 }
 
@@ -40,8 +43,12 @@ std::pair<Vec3, Vec3> impact_axes(const ImpactPoint& p) {
 Footprint part_footprint(const ImpactPredictor& predictor, const PartImpact& part) {
   Footprint f;
   if (!part.impact.exists) return f;
-  const auto [along, cross] = impact_axes(part.impact);
-  const Vec3 c_eci = cross_track_eci(part.separation, predictor.environment().rotation_rate_rad_s);
+  const BallisticEnvironment& env = predictor.environment();
+  const double era_sep = math::earth_rotation_angle_rad(
+      part.separation.t_s, env.rotation_rate_rad_s, env.rotation_angle_at_epoch_rad);
+  const auto [along, cross] =
+      impact_axes(part.impact, math::dcm_ecef_from_eci(era_sep) * part.separation.r_eci_m);
+  const Vec3 c_eci = cross_track_eci(part.separation, env.rotation_rate_rad_s);
   f.along_range_half_width_m = 0.0;
   f.cross_range_half_width_m = 0.0;
   for (const Dispersion& d : k_dispersions) {

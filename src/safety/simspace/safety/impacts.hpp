@@ -13,9 +13,10 @@
 /// separation velocity changed by -1 and +1 m/s along the cross-track direction (unit vector
 /// of r x v_rel, normal to the earth-relative velocity and to the radius). Each impact's
 /// offset from the nominal one, on the local horizontal plane at the nominal impact, is
-/// projected on the along-range direction (the horizontal earth-relative velocity at the
-/// nominal impact, north when it is slower than 1 m/s) and on the cross-range direction (up x
-/// along); the half-widths are the largest absolute projections.
+/// projected on the along-range direction (the horizontal direction from the separation point
+/// to the nominal impact; for a part dropped at rest that of its impact velocity, else north)
+/// and on the cross-range direction (up x along); the half-widths are the largest absolute
+/// projections.
 
 #include <string>
 #include <vector>
