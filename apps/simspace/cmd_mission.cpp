@@ -16,6 +16,7 @@
 #include "simspace/core/error.hpp"
 #include "simspace/io/config_loader.hpp"
 #include "simspace/io/mission_loader.hpp"
+#include "simspace/io/range_safety_outputs.hpp"
 #include "simspace/io/run_outputs.hpp"
 #include "simspace/safety/range_safety.hpp"
 #include "simspace/sim/run.hpp"
@@ -162,6 +163,11 @@ int run(const MissionOptions& o) {
   if (!o.quiet) {
     print_report(*mission, result, files);
     print_impacts(rs);
+  }
+  // Zone violations and a casualty expectation above its limit are findings of the analysis,
+  // not failures of the flight: always on stderr, the exit status stays the flight's.
+  for (const std::string& finding : io::range_safety_findings(rs)) {
+    fmt::print(stderr, "simspace: range safety: {}\n", finding);
   }
   return report_status(result);
 }

@@ -132,6 +132,16 @@ inline constexpr Range k_reference_length = positive("a reference length", Dim::
 /// A jettisoned part's drag (`debris:`, docs/vehicle.md): its reference area and drag
 /// coefficient (a tumbling body is near 1; 100 refuses only a slip).
 inline constexpr Range k_debris_area = positive("a debris reference area", Dim::area, 1.0e4);
+inline constexpr Range k_casualty_area = positive("a casualty area", Dim::area, 1.0e6);
+// range_safety: zones, population, failure (docs/range-safety.md).
+inline constexpr Range k_zone_range = non_negative("a ground range", Dim::length, 2.1e7);
+inline constexpr Range k_population_density =
+    non_negative("a population density", Dim::dimensionless / Dim::area, 1.0);
+inline constexpr Range k_probability = closed("a probability", Dim::dimensionless, 0.0, 1.0);
+inline constexpr Range k_dispersion_sigma =
+    non_negative("a standard deviation of an impact point", Dim::length, 1.0e7);
+inline constexpr Range k_footprint_sigmas =
+    positive("a number of standard deviations", Dim::dimensionless, 10.0);
 inline constexpr Range k_drag_coefficient =
     non_negative("a drag coefficient", Dim::dimensionless, 100.0);
 

@@ -208,7 +208,7 @@ class UnitReader {
       : rest_(unit), whole_(whole), where_(where) {}
 
   Unit read() {
-    Unit out = read_factor();
+    Unit out = reads_unit_one() ? Unit{1.0, Dim::dimensionless} : read_factor();
     skip_space();
     while (!rest_.empty()) {
       const char op = rest_.front();
@@ -232,6 +232,18 @@ class UnitReader {
  private:
   [[noreturn]] void fail(const std::string& what) const {
     throw InputError(where_, what + " in " + in_quotes(whole_));
+  }
+
+  /// A numerator of 1, as in "1/km^2" (how si_unit writes a dimension with no numerator):
+  /// consumed when followed by '/'.
+  bool reads_unit_one() {
+    std::string_view after = rest_.substr(rest_.empty() ? 0 : 1);
+    while (!after.empty() && is_space(after.front())) after.remove_prefix(1);
+    if (rest_.empty() || rest_.front() != '1' || after.empty() || after.front() != '/') {
+      return false;
+    }
+    rest_ = after;
+    return true;
   }
 
   void skip_space() {

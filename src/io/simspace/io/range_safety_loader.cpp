@@ -2,6 +2,7 @@
 
 #include "simspace/io/input_ranges.hpp"
 #include "simspace/io/loader_support.hpp"
+#include "simspace/io/range_safety_zones_loader.hpp"
 #include "simspace/io/table_loader.hpp"
 
 namespace simspace::io {
@@ -22,6 +23,9 @@ safety::DebrisConfig read_debris(const ConfigNode& node, const std::string& part
     fail_at(*table, "give either drag_coefficient or a drag table {mach, cd}, not both");
   }
   if (constant != nullptr) d.drag_coefficient = read_in(*constant, ranges::k_drag_coefficient);
+  if (node.has("casualty_area")) {
+    d.casualty_area_m2 = read_in(node, "casualty_area", ranges::k_casualty_area);
+  }
   if (table != nullptr) {
     d.drag_table = read_table1d(*table, ColumnSpec{"mach", Dim::dimensionless, &ranges::k_mach},
                                 ColumnSpec{"cd", Dim::dimensionless, &ranges::k_drag_coefficient},
@@ -60,13 +64,15 @@ safety::RangeSafetyConfig read_range_safety(const ConfigNode& root) {
   const ConfigNode* section = root.find("range_safety");
   if (section == nullptr) return config;
   if (!section->is_map()) {
-    fail_at(*section, "expected a map {iip, impacts, footprint, ground_track}");
+    fail_at(*section, "expected a map {iip, impacts, footprint, ground_track, corridors, "
+                      "keep_out, drop_zones, population, failure}");
   }
   config.enabled = true;
   if (const ConfigNode* iip = section->find("iip")) read_iip(*iip, config);
   config.impacts = section->get_or<bool>("impacts", config.impacts);
   config.footprint = section->get_or<bool>("footprint", config.footprint);
   config.ground_track = section->get_or<bool>("ground_track", config.ground_track);
+  read_zones(*section, root, config);
   return config;
 }
 

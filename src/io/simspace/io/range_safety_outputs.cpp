@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <numbers>
 
 #include "simspace/core/constants.hpp"
 
@@ -106,6 +107,9 @@ std::vector<ExtraColumn> iip_columns(const safety::RangeSafetyResult& rs) {
   std::vector<ExtraColumn> out;
   add_trace_columns(rs.iip_vacuum, "iip_vacuum", out);
   add_trace_columns(rs.iip_drag, "iip_drag", out);
+  if (rs.casualties && !rs.casualties->failure_conditional.empty()) {
+    out.push_back({"failure_casualties", "1", 1.0, rs.casualties->failure_conditional});
+  }
   return out;
 }
 
@@ -133,6 +137,126 @@ nlohmann::json impacts_json(const safety::RangeSafetyResult& rs) {
     j["longitude_deg"] = number_or_null(p.impact.longitude_rad / k_deg);
     j["reference_area_m2"] = p.reference_area_m2;
     out.push_back(std::move(j));
+  }
+  return out;
+}
+
+namespace {
+
+nlohmann::json violation_json(const safety::ZoneViolation& v) {
+  return {{"zone", v.zone},          {"kind", v.kind},
+          {"what", v.what},          {"t_start_s", number_or_null(v.t_start_s)},
+          {"t_end_s", number_or_null(v.t_end_s)}, {"worst_margin_m", number_or_null(v.worst_m)}};
+}
+
+nlohmann::json casualties_json(const safety::CasualtyReport& c) {
+  nlohmann::json parts = nlohmann::json::array();
+  for (const safety::CasualtyReport::Part& p : c.parts) {
+    parts.push_back({{"part", p.part},
+                     {"casualty_area_m2", p.casualty_area_m2},
+                     {"density_per_km2", p.density_per_m2 * 1e6},
+                     {"expected_casualties", p.expected},
+                     {"inside_population_grid", p.covered}});
+  }
+  double worst_failure = 0.0;
+  for (const double e : c.failure_conditional) worst_failure = std::max(worst_failure, e);
+  return {{"parts", parts},
+          {"failure_expected_casualties", c.failure_expected},
+          {"failure_conditional_max", worst_failure},
+          {"expected_casualties", c.total},
+          {"limit", c.limit},
+          {"within_limit", c.within_limit()}};
+}
+
+/// A zone's ring as GeoJSON coordinates [[lon, lat], ...] in degrees.
+nlohmann::json ring_json(const safety::GeoPolygon& polygon) {
+  nlohmann::json ring = nlohmann::json::array();
+  for (const safety::GeoPoint& v : polygon.vertices()) {
+    ring.push_back({v.lon_rad / k_deg, v.lat_rad / k_deg});
+  }
+  return nlohmann::json::array({ring});
+}
+
+/// A corridor band drawn as the sector from its site between its two azimuths, out to
+/// until_range (1,000 km when unlimited), its arc in 1 deg steps.
+nlohmann::json band_ring(const safety::Corridor& c) {
+  const double range_m = std::isfinite(c.until_range_m) ? c.until_range_m : 1.0e6;
+  const double width =
+      std::remainder(c.azimuth_max_rad - c.azimuth_min_rad, 2.0 * std::numbers::pi);
+  const int steps = std::max(1, static_cast<int>(std::ceil(width / k_deg)));
+  nlohmann::json ring = nlohmann::json::array();
+  ring.push_back({c.site.lon_rad / k_deg, c.site.lat_rad / k_deg});
+  for (int k = 0; k <= steps; ++k) {
+    const double azimuth = c.azimuth_min_rad + width * k / steps;
+    const safety::GeoPoint p = safety::destination(c.site, azimuth, range_m);
+    ring.push_back({p.lon_rad / k_deg, p.lat_rad / k_deg});
+  }
+  ring.push_back({c.site.lon_rad / k_deg, c.site.lat_rad / k_deg});
+  return nlohmann::json::array({ring});
+}
+
+/// The zones drawn as polygons (a corridor band is drawn as its two bounding rays out to
+/// until_range, or 1,000 km).
+void add_zone_features(const safety::RangeSafetyResult& rs, nlohmann::json& features) {
+  const auto margin_of = [&](const std::string& zone) {
+    for (const auto& m : rs.zones.margins) {
+      if (m.zone == zone) return number_or_null(m.margin_m);
+    }
+    return nlohmann::json();
+  };
+  const auto add = [&](const std::string& name, const char* kind, const safety::GeoPolygon& p) {
+    features.push_back({{"type", "Feature"},
+                        {"geometry", {{"type", "Polygon"}, {"coordinates", ring_json(p)}}},
+                        {"properties", {{"name", name}, {"kind", kind},
+                                        {"margin_m", margin_of(name)}}}});
+  };
+  for (const safety::Corridor& c : rs.zones_checked.corridors) {
+    if (c.polygon) {
+      add(c.name, "corridor", *c.polygon);
+      continue;
+    }
+    features.push_back({{"type", "Feature"},
+                        {"geometry", {{"type", "Polygon"}, {"coordinates", band_ring(c)}}},
+                        {"properties", {{"name", c.name}, {"kind", "corridor"},
+                                        {"margin_m", margin_of(c.name)}}}});
+  }
+  for (const safety::KeepOutZone& z : rs.zones_checked.keep_out) add(z.name, "keep_out", z.polygon);
+  for (const safety::DropZone& z : rs.zones_checked.drop_zones) add(z.name, "drop_zone", z.polygon);
+}
+
+}  // namespace
+
+nlohmann::json range_safety_json(const safety::RangeSafetyResult& rs) {
+  nlohmann::json zones = nlohmann::json::array();
+  for (const auto& m : rs.zones.margins) {
+    zones.push_back({{"zone", m.zone}, {"kind", m.kind}, {"margin_m", number_or_null(m.margin_m)}});
+  }
+  nlohmann::json violations = nlohmann::json::array();
+  for (const safety::ZoneViolation& v : rs.zones.violations) violations.push_back(violation_json(v));
+  nlohmann::json out = {{"zones", zones}, {"violations", violations}};
+  out["casualties"] = rs.casualties ? casualties_json(*rs.casualties) : nlohmann::json();
+  return out;
+}
+
+std::vector<std::string> range_safety_findings(const safety::RangeSafetyResult& rs) {
+  std::vector<std::string> out;
+  for (const safety::ZoneViolation& v : rs.zones.violations) {
+    if (std::isnan(v.worst_m)) {
+      out.push_back(fmt::format("drop zone '{}': part '{}' does not land", v.zone, v.what));
+    } else if (v.what == "iip") {
+      out.push_back(fmt::format("{} '{}': the IIP is {:.3f} km on the wrong side from t = "
+                                "{:.2f} s to {:.2f} s",
+                                v.kind, v.zone, -v.worst_m / 1000.0, v.t_start_s, v.t_end_s));
+    } else {
+      out.push_back(fmt::format("{} '{}': part '{}' lands {:.3f} km on the wrong side (t = "
+                                "{:.2f} s)",
+                                v.kind, v.zone, v.what, -v.worst_m / 1000.0, v.t_start_s));
+    }
+  }
+  if (rs.casualties && !rs.casualties->within_limit()) {
+    out.push_back(fmt::format("expected casualties {:.3g} exceed the limit {:.0e} (14 CFR "
+                              "450.101(a)(1))",
+                              rs.casualties->total, rs.casualties->limit));
   }
   return out;
 }
@@ -166,6 +290,7 @@ nlohmann::json ground_track_geojson(const sim::MissionConfig& mission,
            {"coordinates", {p.impact.longitude_rad / k_deg, p.impact.latitude_rad / k_deg}}}},
          {"properties", props}});
   }
+  add_zone_features(rs, features);
   return {{"type", "FeatureCollection"}, {"features", features}};
 }
 

@@ -36,9 +36,19 @@ void write_impacts_csv(const safety::RangeSafetyResult& rs, std::ostream& out);
 /// The `impacts` array of summary.json (the same fields, units in the key suffixes).
 nlohmann::json impacts_json(const safety::RangeSafetyResult& rs);
 
+/// The `range_safety` object of summary.json: each zone's margin [m], the violations (zone,
+/// kind, iip or part, first and last time, worst margin) and, with a population grid, the
+/// casualty expectation (per part, the failure term, the total and the 1e-4 limit).
+nlohmann::json range_safety_json(const safety::RangeSafetyResult& rs);
+
+/// One line per violation and for a casualty expectation above its limit, for stderr; empty
+/// when the run complies.
+std::vector<std::string> range_safety_findings(const safety::RangeSafetyResult& rs);
+
 /// ground_track.geojson: a FeatureCollection of the ground track (LineString), the vacuum IIP
 /// trace (a MultiLineString of the runs of rows where an impact exists) and one Point per
-/// landed part, positions [longitude, latitude] in degrees on WGS-84 (RFC 7946 §3.1.1, §4).
+/// landed part, and a Polygon per zone (its kind and margin in the properties), positions
+/// [longitude, latitude] in degrees on WGS-84 (RFC 7946 §3.1.1, §4).
 nlohmann::json ground_track_geojson(const sim::MissionConfig& mission,
                                     const sim::Trajectory& trajectory,
                                     const safety::RangeSafetyResult& rs);

@@ -247,7 +247,10 @@ OutputFiles write_run_outputs(const std::filesystem::path& dir, const sim::Missi
   });
   write_atomically(files.summary, [&](std::ostream& out) {
     nlohmann::json summary = run_summary(mission, result);
-    if (safety != nullptr) summary["impacts"] = impacts_json(*safety);
+    if (safety != nullptr) {
+      summary["impacts"] = impacts_json(*safety);
+      summary["range_safety"] = range_safety_json(*safety);
+    }
     out << json_text(summary) << "\n";
   });
   if (safety != nullptr) write_range_safety_files(dir, mission, result, *safety, ground_track, files);

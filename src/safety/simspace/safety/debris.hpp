@@ -31,6 +31,9 @@ struct DebrisConfig {
   std::optional<double> drag_coefficient;
   /// C_D [-] against Mach [-]; takes precedence over drag_coefficient.
   std::optional<interp::Table1D> drag_table;
+  /// Its casualty area A_c [m^2] (docs/range-safety.md, "Casualty expectation"); absent:
+  /// casualty_area_m2(S) of the reference area it is flown with.
+  std::optional<double> casualty_area_m2;
   /// Where the `debris:` key was written ("" when absent), for reports.
   std::string source;
 

@@ -6,15 +6,12 @@
 #include "simspace/core/constants.hpp"
 #include "simspace/core/error.hpp"
 #include "simspace/math/frames.hpp"
+#include "simspace/safety/geo_polygon.hpp"
 
 namespace simspace::safety {
 
 double ground_range_m(const math::Geodetic& from, const math::Geodetic& to) {
-  const double dlat = to.lat_rad - from.lat_rad;
-  const double dlon = to.lon_rad - from.lon_rad;
-  const double s_lat = std::sin(0.5 * dlat), s_lon = std::sin(0.5 * dlon);
-  const double h = s_lat * s_lat + std::cos(from.lat_rad) * std::cos(to.lat_rad) * s_lon * s_lon;
-  return 2.0 * constants::k_earth_mean_radius_m * std::asin(std::min(1.0, std::sqrt(h)));
+  return great_circle_distance_m({from.lat_rad, from.lon_rad}, {to.lat_rad, to.lon_rad});
 }
 
 ImpactPredictor::ImpactPredictor(BallisticEnvironment env, math::Geodetic launch_site,

@@ -49,6 +49,8 @@ Footprint part_footprint(const ImpactPredictor& predictor, const PartImpact& par
   const auto [along, cross] =
       impact_axes(part.impact, math::dcm_ecef_from_eci(era_sep) * part.separation.r_eci_m);
   const Vec3 c_eci = cross_track_eci(part.separation, env.rotation_rate_rad_s);
+  const Mat3 c_ned = math::dcm_ned_from_ecef(part.impact.latitude_rad, part.impact.longitude_rad);
+  f.along_bearing_rad = std::atan2(c_ned.row(1).dot(along), c_ned.row(0).dot(along));
   f.along_range_half_width_m = 0.0;
   f.cross_range_half_width_m = 0.0;
   for (const Dispersion& d : k_dispersions) {

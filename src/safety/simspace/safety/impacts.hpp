@@ -32,6 +32,8 @@ struct Footprint {
   bool computed = false;
   double along_range_half_width_m = ImpactPoint::k_nan;  ///< [m]
   double cross_range_half_width_m = ImpactPoint::k_nan;  ///< [m]
+  /// The along-range direction at the impact, clockwise from north [rad].
+  double along_bearing_rad = ImpactPoint::k_nan;
 };
 
 /// The flight of one jettisoned part.

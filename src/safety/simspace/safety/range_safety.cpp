@@ -147,7 +147,65 @@ RangeSafetyResult analyse_run(const sim::MissionConfig& mission, const sim::RunR
     }
     out.impacts = fly_jettisoned_parts(predictor, mission, result, config);
   }
+  out.zones = check_run_zones(config, out);
+  out.zones_checked = config.zones;
+  if (config.population) out.casualties = run_casualties(config, out);
   return out;
+}
+
+namespace {
+
+/// The IIP trace the zones and the failure term read: vacuum, else with drag.
+std::vector<TraceSample> trace_of(const RangeSafetyResult& r) {
+  const std::vector<IipSample>& iip = r.iip_vacuum.empty() ? r.iip_drag : r.iip_vacuum;
+  std::vector<TraceSample> out;
+  out.reserve(iip.size());
+  for (const IipSample& s : iip) {
+    out.push_back({s.t_s, s.impact.exists, {s.impact.latitude_rad, s.impact.longitude_rad}});
+  }
+  return out;
+}
+
+std::vector<ImpactSite> sites_of(const RangeSafetyResult& r) {
+  std::vector<ImpactSite> out;
+  for (const PartImpact& p : r.impacts) {
+    if (!p.impact.exists) continue;
+    out.push_back({p.part, p.impact.impact_time_s, {p.impact.latitude_rad, p.impact.longitude_rad}});
+  }
+  return out;
+}
+
+/// A part's impact as the casualty estimate needs it: its casualty area and the normal
+/// dispersion whose footprint_sigmas standard deviations make the footprint's half-widths.
+DebrisImpact debris_impact(const PartImpact& p, double footprint_sigmas) {
+  DebrisImpact d;
+  d.part = p.part;
+  d.point = {p.impact.latitude_rad, p.impact.longitude_rad};
+  d.casualty_area_m2 = p.debris.casualty_area_m2.value_or(casualty_area_m2(p.reference_area_m2));
+  if (p.footprint.computed) {
+    d.dispersion = {p.footprint.along_range_half_width_m / footprint_sigmas,
+                    p.footprint.cross_range_half_width_m / footprint_sigmas,
+                    p.footprint.along_bearing_rad};
+  }
+  return d;
+}
+
+}  // namespace
+
+ZoneReport check_run_zones(const RangeSafetyConfig& config, const RangeSafetyResult& result) {
+  if (config.zones.empty()) return {};
+  return check_zones(config.zones, trace_of(result), sites_of(result));
+}
+
+CasualtyReport run_casualties(const RangeSafetyConfig& config, const RangeSafetyResult& result) {
+  if (!config.population) {
+    throw InputError("range_safety.population", "casualty expectation needs a population grid");
+  }
+  std::vector<DebrisImpact> impacts;
+  for (const PartImpact& p : result.impacts) {
+    if (p.impact.exists) impacts.push_back(debris_impact(p, config.footprint_sigmas));
+  }
+  return expected_casualties(*config.population, impacts, trace_of(result), config.failure);
 }
 
 }  // namespace simspace::safety

@@ -4,8 +4,10 @@
 /// jettisoned parts. A pass after the run, so that the simulator and the optimiser's runs do
 /// not pay for it.
 
+#include <optional>
 #include <vector>
 
+#include "simspace/safety/casualty.hpp"
 #include "simspace/safety/impacts.hpp"
 #include "simspace/safety/range_safety_config.hpp"
 #include "simspace/sim/mission.hpp"
@@ -18,7 +20,18 @@ struct RangeSafetyResult {
   std::vector<IipSample> iip_vacuum;  ///< one per trajectory row (empty when not asked)
   std::vector<IipSample> iip_drag;    ///< one per trajectory row (empty when not asked)
   std::vector<PartImpact> impacts;    ///< one per jettisoned part, in separation order
+  ZoneReport zones;                   ///< the zones' margins and violations (none: empty)
+  Zones zones_checked;                ///< the zones themselves, for the maps
+  std::optional<CasualtyReport> casualties;  ///< with a population grid
 };
+
+/// The zones of `config` checked against the vacuum IIP trace (the drag trace where the
+/// vacuum one was not asked for) and the parts' impacts.
+ZoneReport check_run_zones(const RangeSafetyConfig& config, const RangeSafetyResult& result);
+
+/// The casualty expectation of the parts' impacts and of a failure along the IIP trace
+/// (needs config.population).
+CasualtyReport run_casualties(const RangeSafetyConfig& config, const RangeSafetyResult& result);
 
 /// The environment of `mission` as a ballistic flight needs it (borrows its models).
 BallisticEnvironment ballistic_environment(const sim::EnvironmentConfig& env);

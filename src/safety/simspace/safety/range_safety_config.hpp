@@ -3,9 +3,12 @@
 /// docs/range-safety.md), and the drag data of the vehicle's jettisonable parts.
 
 #include <map>
+#include <optional>
 #include <string>
 
+#include "simspace/safety/casualty.hpp"
 #include "simspace/safety/debris.hpp"
+#include "simspace/safety/zones.hpp"
 
 namespace simspace::safety {
 
@@ -21,6 +24,14 @@ struct RangeSafetyConfig {
   /// The `debris:` data of the vehicle's stages and items, by part name; a part without an
   /// entry takes the tumbling default (DebrisConfig{}).
   std::map<std::string, DebrisConfig> debris;
+  /// Corridors, keep-out zones and drop zones (`corridors`, `keep_out`, `drop_zones`).
+  Zones zones;
+  /// The population density grid (`population`); casualty expectation needs one.
+  std::optional<PopulationGrid> population;
+  /// A failure in flight (`failure`), for the failure term of the casualty expectation.
+  std::optional<FailureModel> failure;
+  /// How many standard deviations a part's footprint half-width spans (`footprint_sigmas`).
+  double footprint_sigmas = 3.0;
 
   /// The debris data of part `name` (the default when it has none).
   DebrisConfig debris_of(const std::string& name) const;
