@@ -21,8 +21,9 @@ namespace {
 constexpr double k_mu = constants::wgs84::k_gm_m3_s2;
 constexpr double k_radius_m = constants::k_earth_mean_radius_m;
 
-/// Impact position against the closed-form Kepler impact [m]: the brief's 1 m; the integrator's
-/// local error per step is ~1e-10 relative (1 mm on the radius) over a few tens of steps.
+/// Impact position against the closed-form Kepler impact [m]: the required 1 m. At the
+/// predictor's default tolerances (1e-8 relative, 0.1 m per step) the two arcs below land
+/// 0.46 m and 0.04 m from the closed form.
 constexpr double k_kepler_position_tol_m = 1.0;
 /// Time of flight against Kepler's equation [s]: 1 m at a few km/s is below 1 ms.
 constexpr double k_kepler_time_tol_s = 1e-3;

@@ -49,61 +49,71 @@ struct Rhs {
 };
 
 /// One Dormand-Prince step of size h from (t, y) with f0 = f(t, y): the new state, its
-/// derivative (FSAL) and the scaled error norm.
+/// derivative (FSAL), the scaled error norm and the stages the continuous extension needs.
 struct Step {
   Vec6 y;
   Vec6 f;
   double error = 0.0;
-  Vec6 dense;  ///< h (d1 f0 + d3 k3 + ... + d7 f1), the last term of the continuous extension
+  Vec6 k3, k4, k5, k6;
 };
 
 Step dp_step(Rhs& rhs, double t, const Vec6& y, const Vec6& f0, double h,
              const BallisticOptions& o) {
   using namespace dp;
-  const Vec6 k2 = rhs(t + c2 * h, y + h * a21 * f0);
-  const Vec6 k3 = rhs(t + c3 * h, y + h * (a31 * f0 + a32 * k2));
-  const Vec6 k4 = rhs(t + c4 * h, y + h * (a41 * f0 + a42 * k2 + a43 * k3));
-  const Vec6 k5 = rhs(t + c5 * h, y + h * (a51 * f0 + a52 * k2 + a53 * k3 + a54 * k4));
-  const Vec6 k6 = rhs(t + h, y + h * (a61 * f0 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5));
   Step s;
-  s.y = y + h * (b1 * f0 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
+  const Vec6 k2 = rhs(t + c2 * h, y + h * a21 * f0);
+  s.k3 = rhs(t + c3 * h, y + h * (a31 * f0 + a32 * k2));
+  s.k4 = rhs(t + c4 * h, y + h * (a41 * f0 + a42 * k2 + a43 * s.k3));
+  s.k5 = rhs(t + c5 * h, y + h * (a51 * f0 + a52 * k2 + a53 * s.k3 + a54 * s.k4));
+  s.k6 = rhs(t + h, y + h * (a61 * f0 + a62 * k2 + a63 * s.k3 + a64 * s.k4 + a65 * s.k5));
+  s.y = y + h * (b1 * f0 + b3 * s.k3 + b4 * s.k4 + b5 * s.k5 + b6 * s.k6);
   s.f = rhs(t + h, s.y);
-  const Vec6 err = h * (e1 * f0 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * s.f);
-  double worst = 0.0;
-  for (int i = 0; i < 6; ++i) {
-    const double abs_tol = i < 3 ? o.abs_tol_m : o.abs_tol_m * 1e-2;
-    const double scale = abs_tol + o.rel_tol * std::max(std::abs(y[i]), std::abs(s.y[i]));
-    worst = std::max(worst, std::abs(err[i]) / scale);
-  }
-  s.error = worst;
-  s.dense = h * (d1 * f0 + d3 * k3 + d4 * k4 + d5 * k5 + d6 * k6 + d7 * s.f);
+  const Vec6 err = h * (e1 * f0 + e3 * s.k3 + e4 * s.k4 + e5 * s.k5 + e6 * s.k6 + e7 * s.f);
+  Vec6 abs_tol;
+  abs_tol << Eigen::Vector3d::Constant(o.abs_tol_m), Eigen::Vector3d::Constant(o.abs_tol_m * 1e-2);
+  const Vec6 scale = abs_tol + o.rel_tol * y.cwiseAbs().cwiseMax(s.y.cwiseAbs());
+  s.error = (err.cwiseAbs().array() / scale.array()).maxCoeff();
   return s;
 }
 
-/// The state at theta in [0, 1] of the step from (y0, f0) to `s` of size h, by the continuous
-/// extension (fourth order) of the Dormand-Prince pair:
-///   y(theta) = y0 + theta (q1 + (1 - theta) (q2 + theta (q3 + (1 - theta) q4))),
+/// The continuous extension (fourth order) of a Dormand-Prince step from (y0, f0) to `s` of
+/// size h: y(theta) = y0 + theta (q1 + (1 - theta) (q2 + theta (q3 + (1 - theta) q4))),
 /// q1 = y1 - y0, q2 = h f0 - q1, q3 = q1 - h f1 - q2, q4 = h sum d_i k_i.
-Vec6 dense_state(const Vec6& y0, const Vec6& f0, const Step& s, double h, double theta) {
-  const Vec6 q1 = s.y - y0;
-  const Vec6 q2 = h * f0 - q1;
-  const Vec6 q3 = q1 - h * s.f - q2;
-  const double u = 1.0 - theta;
-  return y0 + theta * (q1 + u * (q2 + theta * (q3 + u * s.dense)));
-}
+struct DenseOutput {
+  Vec6 y0, q1, q2, q3, q4;
+
+  DenseOutput(const Vec6& y0_in, const Vec6& f0, const Step& s, double h) : y0(y0_in) {
+    using namespace dp;
+    q1 = s.y - y0;
+    q2 = h * f0 - q1;
+    q3 = q1 - h * s.f - q2;
+    q4 = h * (d1 * f0 + d3 * s.k3 + d4 * s.k4 + d5 * s.k5 + d6 * s.k6 + d7 * s.f);
+  }
+  Vec6 state(double theta) const {
+    const double u = 1.0 - theta;
+    return y0 + theta * (q1 + u * (q2 + theta * (q3 + u * q4)));
+  }
+  Vec3 position(double theta) const {
+    const double u = 1.0 - theta;
+    return y0.head<3>() +
+           theta * (q1.head<3>() + u * (q2.head<3>() + theta * (q3.head<3>() + u * q4.head<3>())));
+  }
+};
+
+/// G below this is the surface (G ~ 2 h / a: 3e-8 m).
+constexpr double k_surface_g = 1e-14;
 
 /// theta in [0, 1] where G of the continuous extension crosses zero (G(0) > 0 >= G(1)), by
 /// the Illinois variant of regula falsi.
-double crossing_fraction(const Vec6& y0, const Vec6& f0, const Step& s, double h,
+double crossing_fraction(const DenseOutput& dense, double g_start, double g_end,
                          const math::Ellipsoid& shape) {
-  double lo = 0.0, hi = 1.0;
-  double g_lo = ellipsoid_function(y0.head<3>(), shape);
-  double g_hi = ellipsoid_function(s.y.head<3>(), shape);
+  double lo = 0.0, hi = 1.0, g_lo = g_start, g_hi = g_end;
   int side = 0;
   double theta = 1.0;
   for (int i = 0; i < 60 && hi - lo > 1e-12; ++i) {
     theta = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
-    const double g = ellipsoid_function(dense_state(y0, f0, s, h, theta).head<3>(), shape);
+    const double g = ellipsoid_function(dense.position(theta), shape);
+    if (std::abs(g) < k_surface_g) break;
     if (g > 0) {
       lo = theta, g_lo = g;
       if (side == -1) g_hi *= 0.5;
@@ -113,7 +123,6 @@ double crossing_fraction(const Vec6& y0, const Vec6& f0, const Step& s, double h
       if (side == 1) g_lo *= 0.5;
       side = 1;
     }
-    if (g == 0.0) break;
   }
   return theta;
 }
@@ -156,10 +165,13 @@ BallisticState to_state(double t, const Vec6& y) {
 /// continuous extension, then Newton on the local Taylor expansion from there.
 BallisticState locate_crossing(Rhs& rhs, double t0, const Vec6& y0, const Vec6& f0, const Step& s,
                                double h) {
-  const double theta = crossing_fraction(y0, f0, s, h, rhs.env.shape);
+  const DenseOutput dense(y0, f0, s, h);
+  const math::Ellipsoid& shape = rhs.env.shape;
+  const double theta = crossing_fraction(dense, ellipsoid_function(y0.head<3>(), shape),
+                                         ellipsoid_function(s.y.head<3>(), shape), shape);
   const double t = t0 + theta * h;
-  const Vec6 y = dense_state(y0, f0, s, h, theta);
-  return newton_to_surface(to_state(t, y), rhs(t, y).tail<3>(), rhs.env.shape);
+  const Vec6 y = dense.state(theta);
+  return newton_to_surface(to_state(t, y), rhs(t, y).tail<3>(), shape);
 }
 
 }  // namespace

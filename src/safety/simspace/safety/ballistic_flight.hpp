@@ -66,7 +66,7 @@ struct BallisticState {
 
 /// Step control of a ballistic flight.
 struct BallisticOptions {
-  double rel_tol = 3e-10;         ///< relative error per step [-]
+  double rel_tol = 1e-8;          ///< relative error per step [-]
   double abs_tol_m = 1e-1;        ///< absolute error per step, position [m] (velocity: /100 s)
   double first_step_s = 100.0;    ///< first step tried [s]
   double max_step_s = 1000.0;     ///< largest step [s]
