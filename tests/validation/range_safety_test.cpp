@@ -9,12 +9,17 @@
 
 #include "simspace/safety/range_safety.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <pugixml.hpp>
 #include <string>
 #include <vector>
 
@@ -218,6 +223,37 @@ TEST(RangeSafetyDelta2, BoostersCoreAndFairingLandDownRange) {
   EXPECT_LT(parts[6].impact.range_m, 1000e3);
   EXPECT_GT(parts[9].impact.range_m, 2000e3);
   expect_down_range_order({parts[0], parts[3], parts[6], parts[9]});
+}
+
+TEST(RangeSafetyCli, TheSlv3RunWritesImpactsAndAGroundTrackThatParse) {
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / "simspace_range_safety_cli";
+  std::filesystem::remove_all(out);
+  const std::string cmd =
+      fmt::format("'{}' run '{}' --dof 3 -q -o '{}'", testing::cli_path().string(),
+                  (testing::source_dir() / "examples/slv3/mission.yaml").string(), out.string());
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  for (const char* f : {"trajectory.csv", "summary.json", "impacts.csv", "ground_track.geojson",
+                        "ground_track.kml"}) {
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  }
+  const nlohmann::json geo = nlohmann::json::parse(std::ifstream(out / "ground_track.geojson"));
+  EXPECT_EQ(geo["type"], "FeatureCollection");
+  // The first point of the ground track is the launch site, 13.72 N 80.23 E: [lon, lat].
+  const auto& first = geo["features"][0]["geometry"]["coordinates"][0];
+  EXPECT_NEAR(first[0].get<double>(), 80.23, 1e-6);
+  EXPECT_NEAR(first[1].get<double>(), 13.72, 1e-6);
+  pugi::xml_document kml;
+  ASSERT_TRUE(kml.load_file((out / "ground_track.kml").c_str()));
+  EXPECT_TRUE(kml.child("kml").child("Document"));
+  const nlohmann::json summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  EXPECT_EQ(summary["impacts"].size(), 4u);
+  std::ifstream csv(out / "trajectory.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_NE(header.find("iip_vacuum_latitude [deg]"), std::string::npos);
+  EXPECT_NE(header.find("iip_drag_range [m]"), std::string::npos);
+  std::filesystem::remove_all(out);
 }
 
 }  // namespace
