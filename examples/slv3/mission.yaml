@@ -122,3 +122,18 @@ phases:
 range_safety:
   iip: {vacuum: true, drag: true}
   impacts: true
+  # The IIP must stay within 125-145 deg of azimuth from the pad beyond the launch area, out
+  # to where it passes south of Sri Lanka; it and every spent part must stay off Sri Lanka
+  # (a coarse outline of the island). docs/range-safety.md, "Zones".
+  corridors:
+    - {name: bay_of_bengal, azimuth: {min: 125 deg, max: 145 deg}, from_range: 10 km,
+       until_range: 1500 km}
+  keep_out:
+    - name: sri_lanka
+      polygon: [[9.8 deg, 80.0 deg], [9.0 deg, 81.3 deg], [7.5 deg, 82.0 deg], [6.0 deg, 81.9 deg],
+                [5.9 deg, 80.5 deg], [6.5 deg, 79.8 deg], [8.3 deg, 79.7 deg], [9.8 deg, 80.0 deg]]
+  # Casualty expectation over an illustrative population grid around the pad (population.csv),
+  # for the spent parts and for a failure anywhere along the flight (2 % over the flight, 20 m^2
+  # of debris dispersed by 2 km about the IIP).
+  population: {file: population.csv}
+  failure: {probability: 0.02, debris_area: 20 m^2, sigma: 2 km}

@@ -15,6 +15,8 @@
 #include "simspace/io/config_loader.hpp"
 #include "simspace/io/loader_support.hpp"
 #include "simspace/io/mission_loader.hpp"
+#include "simspace/io/range_safety_loader.hpp"
+#include "simspace/io/range_safety_values.hpp"
 #include "simspace/io/run_outputs.hpp"
 #include "simspace/nlp/path_constraint.hpp"
 #include "simspace/sim/flight_model.hpp"
@@ -31,7 +33,9 @@ constexpr double k_deg = std::numbers::pi / 180.0;
 /// one in the NLP when it misses its target by a thousand tolerances.
 constexpr double k_default_scale_per_tolerance = 1000.0;
 
+/// A trajectory column's description, or a range-safety value's (range_safety_values.hpp).
 const sim::ColumnInfo& column_info(std::string_view column) {
+  if (is_range_safety_value(column)) return range_safety_value_info(column);
   return sim::trajectory_columns()[sim::column_index(column)];
 }
 
@@ -329,6 +333,19 @@ int variable_index(const std::vector<trajopt::DesignVariable>& vars, std::string
   return -1;
 }
 
+/// The instant of a value of the whole run (a range-safety value): `at` absent or `end`.
+trajopt::RunInstant read_whole_run_instant(const ConfigNode& node) {
+  if (const ConfigNode* at = node.find("at"); at != nullptr && at->as_string() != "end") {
+    throw InputError(at->where(), "a range-safety value belongs to the whole flight: drop "
+                                  "'at' (or write at: end)");
+  }
+  if (const ConfigNode* ph = node.find("phases")) {
+    throw InputError(ph->where(), "a range-safety value belongs to the whole flight: drop "
+                                  "'phases'");
+  }
+  return {trajopt::RunInstant::Kind::end, ""};
+}
+
 void check_phase(const trajopt::RunInstant& at, const std::set<std::string>& phases,
                  const ConfigNode& where) {
   if (at.kind == trajopt::RunInstant::Kind::phase_end && phases.count(at.phase) == 0) {
@@ -361,6 +378,11 @@ trajopt::MissionObjective read_objective(const ConfigNode& node, const MissionPr
     if (node.find("at") != nullptr) {
       throw InputError(node.at("at").where(), "a design variable has no instant: drop 'at'");
     }
+  } else if (is_range_safety_value(name)) {
+    located(what, [&] { check_range_safety_value(name, p.range_safety); });
+    o.value = {name, read_whole_run_instant(node), true};
+    o.scale = 1.0;
+    if (const ConfigNode* s = node.find("scale")) o.scale = column_quantity(*s, name);
   } else {
     located(what, [&] { return sim::column_index(name); });
     o.value.column = name;
@@ -380,7 +402,11 @@ trajopt::MissionObjective read_objective(const ConfigNode& node, const MissionPr
 void read_constraint(const ConfigNode& node, std::size_t index, MissionProblem& p,
                      const std::set<std::string>& phases) {
   const std::string column = node.at("variable", "a trajectory column, e.g. altitude").as_string();
-  located(node.at("variable"), [&] { return sim::column_index(column); });
+  const bool derived = is_range_safety_value(column);
+  located(node.at("variable"), [&] {
+    if (derived) return check_range_safety_value(column, p.range_safety);
+    (void)sim::column_index(column);
+  });
   const std::string label = node.get_or("name", fmt::format("{}[{}]", column, index));
   const ConfigNode* eq = node.find("equals");
   const ConfigNode* lo = node.find("min");
@@ -404,6 +430,17 @@ void read_constraint(const ConfigNode& node, std::size_t index, MissionProblem& 
                                              : k_default_scale_per_tolerance * tolerance;
   if (!(scale > 0.0)) {
     throw InputError(scale_node->where(), "expected a scale > 0");
+  }
+  if (derived) {
+    trajopt::TerminalConstraint c;
+    c.label = label;
+    c.value = {column, read_whole_run_instant(node), true};
+    c.sense = sense;
+    c.target = target;
+    c.scale = scale;
+    c.tolerance = tolerance;
+    p.nlp.terminal.push_back(c);
+    return;
   }
   if (const ConfigNode* at = node.find("at")) {
     if (node.find("phases") != nullptr) {
@@ -605,18 +642,41 @@ std::vector<int> first_phases(const MissionProblem& p) {
 
 /// The runs of a problem through `parameters` (one thread's handles): whole, and resumed at a
 /// phase checkpoint, both with the optimiser's run options.
+/// The range-safety values `p` reads (its objective's and constraints'), each once.
+std::vector<std::string> derived_names(const MissionProblem& p) {
+  std::vector<std::string> names;
+  const auto add = [&](const trajopt::RunValue& v) {
+    if (v.derived && std::find(names.begin(), names.end(), v.column) == names.end()) {
+      names.push_back(v.column);
+    }
+  };
+  if (p.nlp.objective.design_variable < 0) add(p.nlp.objective.value);
+  for (const trajopt::TerminalConstraint& c : p.nlp.terminal) add(c.value);
+  return names;
+}
+
+/// The problem's runs: each flies the mission with the design values applied, then computes
+/// the range-safety values the problem reads (none: nothing more).
 trajopt::MissionRuns mission_runs(std::shared_ptr<MissionParameters> parameters,
                                   const std::vector<MissionKeyVariable>& keys,
-                                  const sim::RunOptions& options) {
+                                  const sim::RunOptions& options, const MissionProblem& p) {
+  const std::vector<std::string> names = derived_names(p);
+  const auto pass = std::make_shared<const safety::RangeSafetyConfig>(
+      config_for_values(p.range_safety, names));
   trajopt::MissionRuns runs;
-  runs.simulate = [parameters, keys, options](const std::vector<double>& values) {
-    const sim::FlightModel model(parameters->apply(mission_key_values(keys, values)));
-    return sim::run_mission(model, options);
+  runs.simulate = [parameters, keys, options, names, pass](const std::vector<double>& values) {
+    const auto mission = parameters->apply(mission_key_values(keys, values));
+    sim::RunResult r = sim::run_mission(sim::FlightModel(mission), options);
+    add_range_safety_values(names, *pass, *mission, r);
+    return r;
   };
-  runs.resume = [parameters, keys, options](const std::vector<double>& values,
-                                            const sim::RunResult& base, std::size_t phase) {
-    const sim::FlightModel model(parameters->apply(mission_key_values(keys, values)));
-    return sim::resume_mission(model, base, phase, options);
+  runs.resume = [parameters, keys, options, names, pass](
+                    const std::vector<double>& values, const sim::RunResult& base,
+                    std::size_t phase) {
+    const auto mission = parameters->apply(mission_key_values(keys, values));
+    sim::RunResult r = sim::resume_mission(sim::FlightModel(mission), base, phase, options);
+    add_range_safety_values(names, *pass, *mission, r);
+    return r;
   };
   return runs;
 }
@@ -692,6 +752,7 @@ std::shared_ptr<MissionProblem> load_mission_problem(const ConfigNode& root,
       p->parameters->apply(key_values(*p, initial));
   std::set<std::string> phases;
   for (const auto& phase : mission->phases) phases.insert(phase.name);
+  p->range_safety = read_range_safety(p->mission_tree);
 
   p->nlp.objective = read_objective(root.at("objective", "maximise: or minimise:"), *p, phases);
   if (const ConfigNode* cs = root.find("constraints")) {
@@ -707,7 +768,9 @@ std::shared_ptr<MissionProblem> load_mission_problem(const ConfigNode& root,
   for (const trajopt::PathConstraint& c : p->nlp.path) {
     run_options.grid_columns->push_back(sim::column_index(c.column));
   }
-  const trajopt::MissionRuns runs = mission_runs(p->parameters, p->keys, run_options);
+  // The range-safety pass reads the IIP of every row: the runs keep whole rows.
+  if (!derived_names(*p).empty()) run_options.grid_columns.reset();
+  const trajopt::MissionRuns runs = mission_runs(p->parameters, p->keys, run_options, *p);
   p->nlp.simulate = runs.simulate;
   p->nlp.resume = runs.resume;
   p->nlp.first_phase = first_phases(*p);
@@ -716,7 +779,7 @@ std::shared_ptr<MissionProblem> load_mission_problem(const ConfigNode& root,
   p->nlp.make_simulation = [p = p.get(), run_options]() {
     return mission_runs(std::make_shared<MissionParameters>(p->mission_tree, key_paths(p->keys),
                                                             p->problem_file.string(), p->shared),
-                        p->keys, run_options);
+                        p->keys, run_options, *p);
   };
   trajopt::validate(p->nlp);
   return p;

@@ -20,8 +20,9 @@
 #include "simspace/io/environment_loader.hpp"
 #include "simspace/io/mission_parameters.hpp"
 #include "simspace/io/quantity.hpp"
-#include "simspace/trajopt/mission_nlp.hpp"
+#include "simspace/safety/range_safety_config.hpp"
 #include "simspace/sim/mission.hpp"
+#include "simspace/trajopt/mission_nlp.hpp"
 
 namespace simspace::io {
 
@@ -67,6 +68,8 @@ struct MissionProblem {
   /// The design keys as parameter handles on the mission tree: what every evaluation applies
   /// its values through (mission_parameters.hpp).
   std::shared_ptr<MissionParameters> parameters;
+  /// The mission's `range_safety:` section, for the range-safety values the problem reads.
+  safety::RangeSafetyConfig range_safety;
 };
 
 /// True if a problem tree has a trajectory (mission) part: a `mission:` key.

@@ -3,6 +3,7 @@
 /// end conditions occurs (located, not stepped over), transitions applied between them.
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -88,6 +89,10 @@ struct RunResult {
   double wall_time_s = 0.0;
   /// One per phase started, when RunOptions::keep_checkpoints.
   std::vector<PhaseCheckpoint> checkpoints;
+  /// Values of the whole run that its caller computed from it after the flight (an
+  /// optimiser's range-safety margins, `range_safety.<zone>.margin`), by name [SI]; a run
+  /// computes none itself.
+  std::map<std::string, double> derived_values;
 };
 
 /// Options of a run that do not change its result.

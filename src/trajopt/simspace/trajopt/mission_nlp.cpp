@@ -404,7 +404,7 @@ void validate(const MissionNlp& p) {
   };
   const auto check_value = [&](const RunValue& v, int dv, const std::string& key) {
     check_index(dv, key);
-    if (dv < 0) {
+    if (dv < 0 && !v.derived) {
       (void)sim::column_index(v.column);
       if (v.at.kind == RunInstant::Kind::phase_end && v.at.phase.empty()) {
         throw problem_error(key + ".at", "expected a phase name");
@@ -452,6 +452,13 @@ double path_extreme(const sim::RunResult& run, const PathConstraint& c) {
 }
 
 double read_run_value(const sim::RunResult& run, const RunValue& value) {
+  if (value.derived) {
+    const auto it = run.derived_values.find(value.column);
+    if (it == run.derived_values.end()) {
+      throw NumericalError("the simulation computed no value '" + value.column + "'");
+    }
+    return it->second;
+  }
   return row_at(run, value.at)[sim::column_index(value.column)];
 }
 

@@ -47,10 +47,12 @@ struct RunInstant {
 };
 
 /// A value of a finished run: trajectory column `column` (in SI, e.g. m, rad)
-/// at `at`.
+/// at `at`; or, when `derived`, the run's derived value `column` (sim::RunResult::
+/// derived_values, a value of the whole run that the simulation computed after the flight).
 struct RunValue {
   std::string column;
   RunInstant at;
+  bool derived = false;
 };
 
 /// Which side of a value a constraint keeps.
