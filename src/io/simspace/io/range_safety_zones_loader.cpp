@@ -164,8 +164,10 @@ safety::PopulationGrid read_population(const ConfigNode& node) {
     points.push_back({{cols[0].values_si[i], cols[1].values_si[i]}, cols[2].values_si[i]});
   }
   if (const auto fault = safety::PopulationGrid::check(points)) {
-    const SourceLocation at =
-        fault->point < points.size() ? cols[0].where[fault->point] : node.where();
+    const ConfigNode* file = node.find("file");
+    const SourceLocation at = fault->point < points.size() ? cols[0].where[fault->point]
+                              : file != nullptr            ? file->where()
+                                                           : node.where();
     throw InputError(at, fault->message);
   }
   return safety::PopulationGrid(points);

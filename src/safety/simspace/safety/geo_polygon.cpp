@@ -67,16 +67,17 @@ std::optional<PolygonFault> check_vertices(const std::vector<GeoPoint>& v) {
                                          v[i].lat_rad * 180.0 / std::numbers::pi)};
     }
   }
+  if (v.size() >= 2 &&
+      angle_between(unit_vector(v.front()), unit_vector(v.back())) > k_same_point_rad) {
+    return PolygonFault{v.size() - 1,
+                        "the polygon is open: its last vertex must repeat the first (as "
+                        "GeoJSON closes a ring)"};
+  }
   if (v.size() < 4) {
     return PolygonFault{v.empty() ? 0 : v.size() - 1,
                         fmt::format("a polygon needs at least 3 distinct vertices and the first "
                                     "repeated at the end to close it; got {} points",
                                     v.size())};
-  }
-  if (angle_between(unit_vector(v.front()), unit_vector(v.back())) > k_same_point_rad) {
-    return PolygonFault{v.size() - 1,
-                        "the polygon is open: its last vertex must repeat the first (as "
-                        "GeoJSON closes a ring)"};
   }
   for (std::size_t i = 1; i < v.size(); ++i) {
     if (angle_between(unit_vector(v[i - 1]), unit_vector(v[i])) <= k_same_point_rad) {
