@@ -120,3 +120,12 @@ phases:
 range_safety:
   iip: {vacuum: true, drag: true}
   impacts: true
+  # The IIP must stay within 50-90 deg of azimuth from the pad beyond the launch area, out to
+  # 1,000 km; it and every spent part must stay off the Bahamas (a coarse box round the
+  # islands). docs/range-safety.md, "Zones".
+  corridors:
+    - {name: atlantic, azimuth: {min: 50 deg, max: 90 deg}, from_range: 10 km, until_range: 1000 km}
+  keep_out:
+    - name: bahamas
+      polygon: [[27.3 deg, -79.3 deg], [27.3 deg, -76.5 deg], [23.5 deg, -73.0 deg],
+                [20.9 deg, -73.0 deg], [22.5 deg, -78.3 deg], [27.3 deg, -79.3 deg]]
