@@ -119,6 +119,7 @@ void print_report(const sim::MissionConfig& m, const sim::RunResult& r,
   fmt::print("{} steps, {} right-hand-side evaluations, {:.3f} s wall time\n", r.steps,
              r.rhs_evaluations, r.wall_time_s);
   fmt::print("outputs: {}\n         {}\n", files.trajectory.string(), files.summary.string());
+  for (const std::filesystem::path& f : files.range_safety) fmt::print("         {}\n", f.string());
 }
 
 /// The output folder of a run: -o, or out/<mission file name>.

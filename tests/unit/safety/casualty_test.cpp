@@ -87,6 +87,18 @@ TEST(Casualty, ADispersionAcrossTheTownsEdgeAveragesToHalfItsDensity) {
               1e-15);
 }
 
+TEST(Casualty, ADispersionReachingTheGridFromOutsideCountsAndOneFarAwayIsZero) {
+  const PopulationGrid grid(half_town());
+  // 0.1 deg (11 km) west of the grid's west edge (-0.05 deg): a 10 km sigma reaches in.
+  const double reaching = mean_density_per_m2(grid, deg(0.5, -0.15), {10e3, 10e3, 0.0});
+  EXPECT_GT(reaching, 0.05 * 100 * k_per_km2);
+  EXPECT_LT(reaching, 0.5 * 100 * k_per_km2);
+  EXPECT_FALSE(grid.far_from(deg(0.5, -0.15), 20e3));
+  EXPECT_TRUE(grid.far_from(deg(0.5, -3.0), 20e3));
+  EXPECT_TRUE(grid.far_from(deg(3.0, 0.5), 20e3));
+  EXPECT_DOUBLE_EQ(mean_density_per_m2(grid, deg(0.5, -3.0), {10e3, 10e3, 0.0}), 0.0);
+}
+
 TEST(Casualty, ExpectedCasualtiesArePartsPlusTheFailureTerm) {
   const PopulationGrid grid(half_town());
   const std::vector<DebrisImpact> impacts = {{"stage1", deg(0.5, 0.2), 10.0, {}},

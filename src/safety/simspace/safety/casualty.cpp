@@ -159,6 +159,20 @@ bool PopulationGrid::covers(const GeoPoint& p) const {
          j < static_cast<double>(n_lon_);
 }
 
+bool PopulationGrid::far_from(const GeoPoint& p, double radius_m) const {
+  const double d_lat = radius_m / constants::k_earth_mean_radius_m;
+  const double lat_lo = lat0_rad_ - 0.5 * dlat_rad_;
+  const double lat_hi = lat0_rad_ + (static_cast<double>(n_lat_) - 0.5) * dlat_rad_;
+  if (p.lat_rad + d_lat < lat_lo || p.lat_rad - d_lat > lat_hi) return true;
+  const double cos_lat = std::cos(std::max(std::abs(p.lat_rad) + d_lat, 0.0));
+  if (cos_lat < 0.05) return false;  // near a pole every longitude is close
+  const double d_lon = d_lat / cos_lat;
+  const double from_west = std::remainder(p.lon_rad - (lon0_rad_ - 0.5 * dlon_rad_),
+                                          2.0 * std::numbers::pi);
+  const double width = static_cast<double>(n_lon_) * dlon_rad_;
+  return from_west + d_lon < 0.0 || from_west - d_lon > width;
+}
+
 double PopulationGrid::density_at(const GeoPoint& p) const {
   if (!covers(p)) return 0.0;
   const auto i = static_cast<std::size_t>(std::round((p.lat_rad - lat0_rad_) / dlat_rad_));
@@ -170,10 +184,15 @@ double PopulationGrid::density_at(const GeoPoint& p) const {
 double mean_density_per_m2(const PopulationGrid& grid, const GeoPoint& centre,
                            const ImpactDispersion& d) {
   if (d.sigma_along_m <= 0.0 && d.sigma_cross_m <= 0.0) return grid.density_at(centre);
+  // Every node lies within |u|max sqrt(2) max(sigma) of the centre: none on the grid, none to
+  // sum (most of an IIP trace, far out at sea, ends here).
+  const std::array<double, k_strata>& node = stratum_nodes();
+  const double reach_m = std::abs(node.front()) * std::numbers::sqrt2 *
+                         std::max(d.sigma_along_m, d.sigma_cross_m);
+  if (grid.far_from(centre, reach_m * (1.0 + 1e-3))) return 0.0;
   const double r = constants::k_earth_mean_radius_m;
   const double cb = std::cos(d.bearing_rad), sb = std::sin(d.bearing_rad);
   const double cos_lat = std::max(1e-6, std::cos(centre.lat_rad));
-  const std::array<double, k_strata>& node = stratum_nodes();
   double sum = 0.0;
   for (const double u_along : node) {
     for (const double u_cross : node) {

@@ -73,6 +73,9 @@ class PopulationGrid {
   double density_at(const GeoPoint& p) const;
   /// Whether `p` falls inside the grid's cells.
   bool covers(const GeoPoint& p) const;
+  /// Whether every point within `radius_m` of `p` (great-circle, on R1) lies outside the grid:
+  /// a quick bound on latitude and longitude, conservative near the poles.
+  bool far_from(const GeoPoint& p, double radius_m) const;
 
  private:
   double lat0_rad_ = 0.0, dlat_rad_ = 0.0, lon0_rad_ = 0.0, dlon_rad_ = 0.0;
