@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
@@ -240,7 +241,8 @@ nlohmann::json range_safety_json(const safety::RangeSafetyResult& rs) {
 
 std::vector<std::string> range_safety_findings(const safety::RangeSafetyResult& rs) {
   std::vector<std::string> out;
-  for (const safety::ZoneViolation& v : rs.zones.violations) {
+  for (safety::ZoneViolation v : rs.zones.violations) {
+    std::replace(v.kind.begin(), v.kind.end(), '_', ' ');  // "keep out", "drop zone"
     if (std::isnan(v.worst_m)) {
       out.push_back(fmt::format("drop zone '{}': part '{}' does not land", v.zone, v.what));
     } else if (v.what == "iip") {
