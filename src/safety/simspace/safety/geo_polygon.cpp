@@ -98,7 +98,9 @@ std::optional<PolygonFault> check_shape(const std::vector<GeoPoint>& v) {
                              "than half the earth"};
     }
   }
-  const auto [east, north] = plane_axes(centre);
+  const std::pair<Vec3, Vec3> axes = plane_axes(centre);
+  const Vec3& east = axes.first;
+  const Vec3& north = axes.second;
   const std::size_t n = units.size();
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
