@@ -13,4 +13,4 @@ sim="$root/build/release/apps/simspace/simspace"
 "$sim" env --atmosphere us76 --gravity j2 --latitude "13.72 deg" \
   --altitude 0,11000,20000,32000,47000,51000,71000,86000,100000,200000,500000,1000000 \
   > "$out/environment.txt"
-echo "outputs written to $out/ (trajectory.csv, summary.json, environment.txt)" >&2
+echo "outputs written to $out/ (trajectory.csv, summary.json, impacts.csv, ground_track.geojson, ground_track.kml, environment.txt)" >&2

@@ -143,6 +143,19 @@ void print_impacts(const safety::RangeSafetyResult& rs) {
   }
 }
 
+/// Each zone's margin and the expected casualties, one line each.
+void print_zones(const safety::RangeSafetyResult& rs) {
+  if (!rs.zones.margins.empty()) fmt::print("\n");
+  for (const auto& m : rs.zones.margins) {
+    fmt::print("zone {:<20.20} {:<9} margin {} km\n", m.zone, m.kind,
+               fmt_or_dash(m.margin_m / 1000.0, "{:.3f}"));
+  }
+  if (rs.casualties) {
+    fmt::print("expected casualties {:.3g} (limit {:.0e}: {})\n", rs.casualties->total,
+               rs.casualties->limit, rs.casualties->within_limit() ? "within" : "EXCEEDED");
+  }
+}
+
 int run(const MissionOptions& o) {
   const io::ConfigNode root = io::load_config(o.file, overrides_of(o));
   const io::MissionBuild build = io::build_mission_parts(root);
@@ -164,6 +177,7 @@ int run(const MissionOptions& o) {
   if (!o.quiet) {
     print_report(*mission, result, files);
     print_impacts(rs);
+    print_zones(rs);
   }
   // Zone violations and a casualty expectation above its limit are findings of the analysis,
   // not failures of the flight: always on stderr, the exit status stays the flight's.
