@@ -58,6 +58,16 @@ TEST(RangeSafetyZones, TheNominalSlv3FlightStaysInItsCorridorAndOffSriLanka) {
   EXPECT_GT(zone(s, "bay_of_bengal")["margin_m"].get<double>(), 0.0);
   EXPECT_GT(zone(s, "sri_lanka")["margin_m"].get<double>(), 100e3);
   EXPECT_TRUE(s["range_safety"]["casualties"]["within_limit"].get<bool>());
+  // The maps draw the zones: a GeoJSON Polygon and a KML Placemark named sri_lanka.
+  const nlohmann::json geo = nlohmann::json::parse(std::ifstream(out / "ground_track.geojson"));
+  bool polygon = false;
+  for (const auto& f : geo["features"]) {
+    polygon = polygon || (f["properties"]["name"] == "sri_lanka" &&
+                          f["geometry"]["type"] == "Polygon" &&
+                          f["geometry"]["coordinates"][0].size() == 8u);
+  }
+  EXPECT_TRUE(polygon);
+  EXPECT_NE(text_of(out / "ground_track.kml").find("<name>sri_lanka</name>"), std::string::npos);
   fs::remove_all(out);
 }
 

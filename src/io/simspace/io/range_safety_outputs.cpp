@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <numbers>
 
 #include "simspace/core/constants.hpp"
@@ -169,60 +170,86 @@ nlohmann::json casualties_json(const safety::CasualtyReport& c) {
           {"within_limit", c.within_limit()}};
 }
 
-/// A zone's ring as GeoJSON coordinates [[lon, lat], ...] in degrees.
-nlohmann::json ring_json(const safety::GeoPolygon& polygon) {
-  nlohmann::json ring = nlohmann::json::array();
+/// A zone as drawn on the maps: its name, kind, margin and ring ([lon, lat] in degrees,
+/// closed).
+struct ZoneShape {
+  std::string name;
+  std::string kind;
+  double margin_m = 0.0;
+  std::vector<std::array<double, 2>> ring;
+};
+
+std::vector<std::array<double, 2>> ring_of(const safety::GeoPolygon& polygon) {
+  std::vector<std::array<double, 2>> ring;
   for (const safety::GeoPoint& v : polygon.vertices()) {
     ring.push_back({v.lon_rad / k_deg, v.lat_rad / k_deg});
   }
-  return nlohmann::json::array({ring});
+  return ring;
 }
 
 /// A corridor band drawn as the sector from its site between its two azimuths, out to
 /// until_range (1,000 km when unlimited), its arc in 1 deg steps.
-nlohmann::json band_ring(const safety::Corridor& c) {
+std::vector<std::array<double, 2>> band_ring(const safety::Corridor& c) {
   const double range_m = std::isfinite(c.until_range_m) ? c.until_range_m : 1.0e6;
   const double width =
       std::remainder(c.azimuth_max_rad - c.azimuth_min_rad, 2.0 * std::numbers::pi);
   const int steps = std::max(1, static_cast<int>(std::ceil(width / k_deg)));
-  nlohmann::json ring = nlohmann::json::array();
-  ring.push_back({c.site.lon_rad / k_deg, c.site.lat_rad / k_deg});
+  std::vector<std::array<double, 2>> ring = {{c.site.lon_rad / k_deg, c.site.lat_rad / k_deg}};
   for (int k = 0; k <= steps; ++k) {
     const double azimuth = c.azimuth_min_rad + width * k / steps;
     const safety::GeoPoint p = safety::destination(c.site, azimuth, range_m);
     ring.push_back({p.lon_rad / k_deg, p.lat_rad / k_deg});
   }
-  ring.push_back({c.site.lon_rad / k_deg, c.site.lat_rad / k_deg});
-  return nlohmann::json::array({ring});
+  ring.push_back(ring.front());
+  return ring;
 }
 
-/// The zones drawn as polygons (a corridor band is drawn as its two bounding rays out to
-/// until_range, or 1,000 km).
-void add_zone_features(const safety::RangeSafetyResult& rs, nlohmann::json& features) {
+/// Every zone of the pass, corridors (a band as its sector), keep-out zones, drop zones.
+std::vector<ZoneShape> zone_shapes(const safety::RangeSafetyResult& rs) {
   const auto margin_of = [&](const std::string& zone) {
     for (const auto& m : rs.zones.margins) {
-      if (m.zone == zone) return number_or_null(m.margin_m);
+      if (m.zone == zone) return m.margin_m;
     }
-    return nlohmann::json();
+    return std::numeric_limits<double>::quiet_NaN();
   };
-  const auto add = [&](const std::string& name, const char* kind, const safety::GeoPolygon& p) {
-    features.push_back({{"type", "Feature"},
-                        {"geometry", {{"type", "Polygon"}, {"coordinates", ring_json(p)}}},
-                        {"properties", {{"name", name}, {"kind", kind},
-                                        {"margin_m", margin_of(name)}}}});
-  };
+  std::vector<ZoneShape> out;
   for (const safety::Corridor& c : rs.zones_checked.corridors) {
-    if (c.polygon) {
-      add(c.name, "corridor", *c.polygon);
-      continue;
-    }
-    features.push_back({{"type", "Feature"},
-                        {"geometry", {{"type", "Polygon"}, {"coordinates", band_ring(c)}}},
-                        {"properties", {{"name", c.name}, {"kind", "corridor"},
-                                        {"margin_m", margin_of(c.name)}}}});
+    out.push_back({c.name, "corridor", margin_of(c.name),
+                   c.polygon ? ring_of(*c.polygon) : band_ring(c)});
   }
-  for (const safety::KeepOutZone& z : rs.zones_checked.keep_out) add(z.name, "keep_out", z.polygon);
-  for (const safety::DropZone& z : rs.zones_checked.drop_zones) add(z.name, "drop_zone", z.polygon);
+  for (const safety::KeepOutZone& z : rs.zones_checked.keep_out) {
+    out.push_back({z.name, "keep_out", margin_of(z.name), ring_of(z.polygon)});
+  }
+  for (const safety::DropZone& z : rs.zones_checked.drop_zones) {
+    out.push_back({z.name, "drop_zone", margin_of(z.name), ring_of(z.polygon)});
+  }
+  return out;
+}
+
+/// The zones as GeoJSON Polygon features, their kind and margin in the properties.
+void add_zone_features(const safety::RangeSafetyResult& rs, nlohmann::json& features) {
+  for (const ZoneShape& z : zone_shapes(rs)) {
+    nlohmann::json ring = nlohmann::json::array();
+    for (const auto& p : z.ring) ring.push_back({p[0], p[1]});
+    features.push_back(
+        {{"type", "Feature"},
+         {"geometry", {{"type", "Polygon"}, {"coordinates", nlohmann::json::array({ring})}}},
+         {"properties",
+          {{"name", z.name}, {"kind", z.kind}, {"margin_m", number_or_null(z.margin_m)}}}});
+  }
+}
+
+/// The zones as KML Placemarks with a Polygon each, outlined, their margin described.
+void write_kml_zones(const safety::RangeSafetyResult& rs, std::ostream& out) {
+  for (const ZoneShape& z : zone_shapes(rs)) {
+    out << "<Placemark><name>" << xml_escaped(z.name) << "</name><description>"
+        << xml_escaped(std::isnan(z.margin_m)
+                           ? z.kind + ", not checked"
+                           : fmt::format("{}, margin {:.3f} km", z.kind, z.margin_m / 1000.0))
+        << "</description><styleUrl>#zone</styleUrl><Polygon><outerBoundaryIs><LinearRing>"
+        << "<coordinates>" << kml_coordinates(z.ring)
+        << "</coordinates></LinearRing></outerBoundaryIs></Polygon></Placemark>\n";
+  }
 }
 
 }  // namespace
@@ -331,7 +358,9 @@ void write_ground_track_kml(const sim::MissionConfig& mission, const sim::Trajec
       << "<Style id=\"track\"><LineStyle><color>ff00ffff</color><width>2</width></LineStyle>"
          "</Style>\n"
       << "<Style id=\"iip\"><LineStyle><color>ff0000ff</color><width>2</width></LineStyle>"
-         "</Style>\n";
+         "</Style>\n"
+      << "<Style id=\"zone\"><LineStyle><color>ffff00ff</color><width>2</width></LineStyle>"
+         "<PolyStyle><color>40ff00ff</color></PolyStyle></Style>\n";
   out << "<Placemark><name>ground track</name><styleUrl>#track</styleUrl>\n";
   kml_line(out, ground_track(trajectory));
   out << "</Placemark>\n<Placemark><name>vacuum IIP trace</name><styleUrl>#iip</styleUrl>\n"
@@ -350,6 +379,7 @@ void write_ground_track_kml(const sim::MissionConfig& mission, const sim::Trajec
                        p.impact.latitude_rad / k_deg)
         << "</coordinates></Point></Placemark>\n";
   }
+  write_kml_zones(rs, out);
   out << "</Document>\n</kml>\n";
 }
 

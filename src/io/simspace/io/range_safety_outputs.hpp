@@ -54,8 +54,8 @@ nlohmann::json ground_track_geojson(const sim::MissionConfig& mission,
                                     const safety::RangeSafetyResult& rs);
 
 /// ground_track.kml: the same content as KML 2.2 (Placemarks with a LineString, a
-/// MultiGeometry of LineStrings and Points; coordinates "lon,lat,alt" in degrees and metres,
-/// clamped to the ground), names escaped as XML text.
+/// MultiGeometry of LineStrings, Points and a Polygon per zone; coordinates "lon,lat,alt" in
+/// degrees and metres, clamped to the ground), names escaped as XML text.
 void write_ground_track_kml(const sim::MissionConfig& mission, const sim::Trajectory& trajectory,
                             const safety::RangeSafetyResult& rs, std::ostream& out);
 
