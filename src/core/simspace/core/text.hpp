@@ -25,6 +25,10 @@ std::string printable(std::string_view text, std::size_t max_chars = k_max_echoe
 /// printable(text, max_chars) in single quotes: how a message echoes a value the user wrote.
 std::string quoted_value(std::string_view text, std::size_t max_chars = k_max_echoed_chars);
 
+/// `text` with the XML special characters &, <, >, " and ' written as the predefined entities
+/// (XML 1.0 §4.6): safe as element content and as a quoted attribute value.
+std::string xml_escaped(std::string_view text);
+
 /// The most characters of a file path that a message shows (paths are echoed whole).
 inline constexpr std::size_t k_max_echoed_path_chars = 1024;
 

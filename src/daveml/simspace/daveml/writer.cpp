@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "simspace/core/error.hpp"
+#include "simspace/core/text.hpp"
 
 namespace simspace::daveml {
 namespace {
@@ -14,30 +15,6 @@ std::string numbers(const std::vector<double>& values) {
   std::string out;
   for (std::size_t i = 0; i < values.size(); ++i) {
     out += fmt::format("{}{}", i == 0 ? "" : ", ", values[i]);
-  }
-  return out;
-}
-
-/// Text with the XML special characters escaped.
-std::string escaped(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
   }
   return out;
 }
@@ -116,7 +93,7 @@ std::string Writer::xml() const {
       "  <fileHeader name=\"{}\">\n    <author name=\"simspace export-dml\"/>\n"
       "    <fileVersion>1</fileVersion>\n    <description>{}</description>\n  </fileHeader>\n"
       "{}{}{}</DAVEfunc>\n",
-      escaped(name_), escaped(description_), variables_, breakpoints_, functions_);
+      xml_escaped(name_), xml_escaped(description_), variables_, breakpoints_, functions_);
 }
 
 void Writer::save(const std::filesystem::path& file) const {

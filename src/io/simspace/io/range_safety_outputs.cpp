@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "simspace/core/constants.hpp"
+#include "simspace/core/text.hpp"
 
 namespace simspace::io {
 namespace {
@@ -321,33 +322,6 @@ nlohmann::json ground_track_geojson(const sim::MissionConfig& mission,
   }
   add_zone_features(rs, features);
   return {{"type", "FeatureCollection"}, {"features", features}};
-}
-
-std::string xml_escaped(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 void write_ground_track_kml(const sim::MissionConfig& mission, const sim::Trajectory& trajectory,

@@ -59,7 +59,5 @@ nlohmann::json ground_track_geojson(const sim::MissionConfig& mission,
 void write_ground_track_kml(const sim::MissionConfig& mission, const sim::Trajectory& trajectory,
                             const safety::RangeSafetyResult& rs, std::ostream& out);
 
-/// `text` with &, <, >, " and ' written as XML entities.
-std::string xml_escaped(const std::string& text);
 
 }  // namespace simspace::io
