@@ -37,7 +37,7 @@ simspace_add_layer(flow DEPENDS core math vehicle)
 simspace_add_layer(dynamics DEPENDS core env flow math vehicle)
 simspace_add_layer(guidance DEPENDS core dynamics flow math)
 simspace_add_layer(sim DEPENDS analysis core dynamics env flow guidance math ode vehicle)
-simspace_add_layer(safety DEPENDS core env math sim vehicle)
+simspace_add_layer(safety DEPENDS core env math ode sim vehicle)
 # Debian ships two NLoptConfig.cmake (C: cmake/nlopt, C++: cmake/nlopt_cxx); we need the C++ one.
 find_package(NLopt REQUIRED CONFIG NAMES nlopt_cxx CONFIGS NLoptConfig.cmake)
 simspace_add_layer(nlp DEPENDS core math)
