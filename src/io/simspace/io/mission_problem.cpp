@@ -431,27 +431,20 @@ void read_constraint(const ConfigNode& node, std::size_t index, MissionProblem& 
   if (!(scale > 0.0)) {
     throw InputError(scale_node->where(), "expected a scale > 0");
   }
-  if (derived) {
+  const ConfigNode* at = node.find("at");
+  if (derived || at != nullptr) {
     trajopt::TerminalConstraint c;
     c.label = label;
-    c.value = {column, read_whole_run_instant(node), true};
-    c.sense = sense;
-    c.target = target;
-    c.scale = scale;
-    c.tolerance = tolerance;
-    p.nlp.terminal.push_back(c);
-    return;
-  }
-  if (const ConfigNode* at = node.find("at")) {
-    if (node.find("phases") != nullptr) {
-      throw InputError(node.at("phases").where(),
-                       "phases: belongs to path constraints (without at:)");
+    if (derived) {
+      c.value = {column, read_whole_run_instant(node), true};
+    } else {
+      if (node.find("phases") != nullptr) {
+        throw InputError(node.at("phases").where(),
+                         "phases: belongs to path constraints (without at:)");
+      }
+      c.value = {column, read_instant(*at), false};
+      check_phase(c.value.at, phases, *at);
     }
-    trajopt::TerminalConstraint c;
-    c.label = label;
-    c.value.column = column;
-    c.value.at = read_instant(*at);
-    check_phase(c.value.at, phases, *at);
     c.sense = sense;
     c.target = target;
     c.scale = scale;

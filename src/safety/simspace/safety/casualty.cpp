@@ -93,71 +93,92 @@ double casualty_area_m2(double debris_area_m2) {
   return root * root;
 }
 
-std::optional<PopulationFault> PopulationGrid::check(const std::vector<PopulationPoint>& points) {
-  if (auto fault = check_values(points)) return fault;
+namespace {
+
+/// The grid the points fill: its distinct latitudes and longitudes and each point's cell
+/// (i * lon.size() + j).
+struct GridIndex {
+  std::vector<double> lat, lon;
+  std::vector<std::size_t> cell;
+};
+
+/// The index of `points`, or the first fault that keeps them from filling a regular grid.
+GridIndex index_points(const std::vector<PopulationPoint>& points,
+                       std::optional<PopulationFault>& fault) {
+  GridIndex g;
+  if ((fault = check_values(points))) return g;
   std::vector<double> lats, lons;
   for (const PopulationPoint& p : points) {
     lats.push_back(p.centre.lat_rad);
     lons.push_back(p.centre.lon_rad);
   }
-  const std::vector<double> lat = distinct(lats), lon = distinct(lons);
-  if (lat.size() < 2 || lon.size() < 2) {
-    return PopulationFault{0, "a population grid needs at least two latitudes and two "
-                              "longitudes (its cells' size follows from their spacing)"};
+  g.lat = distinct(lats);
+  g.lon = distinct(lons);
+  if (g.lat.size() < 2 || g.lon.size() < 2) {
+    fault = PopulationFault{0, "a population grid needs at least two latitudes and two "
+                               "longitudes (its cells' size follows from their spacing)"};
+    return g;
   }
-  if (!evenly_spaced(lat) || !evenly_spaced(lon)) {
-    return PopulationFault{0, fmt::format("the grid's {} are not evenly spaced",
-                                          evenly_spaced(lat) ? "longitudes" : "latitudes")};
+  if (!evenly_spaced(g.lat) || !evenly_spaced(g.lon)) {
+    fault = PopulationFault{0, fmt::format("the grid's {} are not evenly spaced",
+                                           evenly_spaced(g.lat) ? "longitudes" : "latitudes")};
+    return g;
   }
-  std::vector<int> seen(lat.size() * lon.size(), -1);
+  std::vector<int> seen(g.lat.size() * g.lon.size(), -1);
   for (std::size_t k = 0; k < points.size(); ++k) {
-    const std::size_t cell = index_of(lat, lats[k]) * lon.size() + index_of(lon, lons[k]);
-    if (seen[cell] >= 0) {
-      return PopulationFault{k, fmt::format("this cell repeats point {}", seen[cell] + 1)};
+    g.cell.push_back(index_of(g.lat, lats[k]) * g.lon.size() + index_of(g.lon, lons[k]));
+    if (seen[g.cell[k]] >= 0) {
+      fault = PopulationFault{k, fmt::format("this cell repeats point {}", seen[g.cell[k]] + 1)};
+      return g;
     }
-    seen[cell] = static_cast<int>(k);
+    seen[g.cell[k]] = static_cast<int>(k);
   }
-  for (std::size_t cell = 0; cell < seen.size(); ++cell) {
-    if (seen[cell] < 0) {
-      return PopulationFault{points.size(),
-                             fmt::format("the grid has a hole: no cell at latitude {:g} deg, "
-                                         "longitude {:g} deg",
-                                         lat[cell / lon.size()] / k_deg,
-                                         lon[cell % lon.size()] / k_deg)};
-    }
+  const auto hole = std::find(seen.begin(), seen.end(), -1);
+  if (hole != seen.end()) {
+    const auto cell = static_cast<std::size_t>(hole - seen.begin());
+    fault = PopulationFault{points.size(),
+                            fmt::format("the grid has a hole: no cell at latitude {:g} deg, "
+                                        "longitude {:g} deg",
+                                        g.lat[cell / g.lon.size()] / k_deg,
+                                        g.lon[cell % g.lon.size()] / k_deg)};
   }
-  return std::nullopt;
+  return g;
+}
+
+}  // namespace
+
+std::optional<PopulationFault> PopulationGrid::check(const std::vector<PopulationPoint>& points) {
+  std::optional<PopulationFault> fault;
+  (void)index_points(points, fault);
+  return fault;
 }
 
 PopulationGrid::PopulationGrid(const std::vector<PopulationPoint>& points) {
-  if (const auto fault = check(points)) {
-    throw InputError(fmt::format("[{}]", fault->point), fault->message);
-  }
-  std::vector<double> lats, lons;
-  for (const PopulationPoint& p : points) {
-    lats.push_back(p.centre.lat_rad);
-    lons.push_back(p.centre.lon_rad);
-  }
-  const std::vector<double> lat = distinct(lats), lon = distinct(lons);
-  n_lat_ = lat.size();
-  n_lon_ = lon.size();
-  lat0_rad_ = lat.front();
-  lon0_rad_ = lon.front();
-  dlat_rad_ = (lat.back() - lat.front()) / static_cast<double>(n_lat_ - 1);
-  dlon_rad_ = (lon.back() - lon.front()) / static_cast<double>(n_lon_ - 1);
+  std::optional<PopulationFault> fault;
+  const GridIndex g = index_points(points, fault);
+  if (fault) throw InputError(fmt::format("[{}]", fault->point), fault->message);
+  n_lat_ = g.lat.size();
+  n_lon_ = g.lon.size();
+  lat0_rad_ = g.lat.front();
+  lon0_rad_ = g.lon.front();
+  dlat_rad_ = (g.lat.back() - g.lat.front()) / static_cast<double>(n_lat_ - 1);
+  dlon_rad_ = (g.lon.back() - g.lon.front()) / static_cast<double>(n_lon_ - 1);
   density_.assign(n_lat_ * n_lon_, 0.0);
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    density_[index_of(lat, lats[k]) * n_lon_ + index_of(lon, lons[k])] = points[k].people_per_m2;
-  }
+  for (std::size_t k = 0; k < points.size(); ++k) density_[g.cell[k]] = points[k].people_per_m2;
 }
 
-bool PopulationGrid::covers(const GeoPoint& p) const {
+std::optional<std::size_t> PopulationGrid::cell_of(const GeoPoint& p) const {
   const double i = std::round((p.lat_rad - lat0_rad_) / dlat_rad_);
   const double d_lon = std::remainder(p.lon_rad - lon0_rad_, 2.0 * std::numbers::pi);
   const double j = std::round(d_lon / dlon_rad_);
-  return i >= 0.0 && i < static_cast<double>(n_lat_) && j >= 0.0 &&
-         j < static_cast<double>(n_lon_);
+  if (!(i >= 0.0 && i < static_cast<double>(n_lat_) && j >= 0.0 &&
+        j < static_cast<double>(n_lon_))) {
+    return std::nullopt;
+  }
+  return static_cast<std::size_t>(i) * n_lon_ + static_cast<std::size_t>(j);
 }
+
+bool PopulationGrid::covers(const GeoPoint& p) const { return cell_of(p).has_value(); }
 
 bool PopulationGrid::far_from(const GeoPoint& p, double radius_m) const {
   const double d_lat = radius_m / constants::k_earth_mean_radius_m;
@@ -174,11 +195,8 @@ bool PopulationGrid::far_from(const GeoPoint& p, double radius_m) const {
 }
 
 double PopulationGrid::density_at(const GeoPoint& p) const {
-  if (!covers(p)) return 0.0;
-  const auto i = static_cast<std::size_t>(std::round((p.lat_rad - lat0_rad_) / dlat_rad_));
-  const double d_lon = std::remainder(p.lon_rad - lon0_rad_, 2.0 * std::numbers::pi);
-  const auto j = static_cast<std::size_t>(std::round(d_lon / dlon_rad_));
-  return density_[i * n_lon_ + j];
+  const std::optional<std::size_t> cell = cell_of(p);
+  return cell ? density_[*cell] : 0.0;
 }
 
 double mean_density_per_m2(const PopulationGrid& grid, const GeoPoint& centre,

@@ -78,6 +78,9 @@ class PopulationGrid {
   bool far_from(const GeoPoint& p, double radius_m) const;
 
  private:
+  /// The index (i * n_lon_ + j) of the cell containing `p`, none outside the grid.
+  std::optional<std::size_t> cell_of(const GeoPoint& p) const;
+
   double lat0_rad_ = 0.0, dlat_rad_ = 0.0, lon0_rad_ = 0.0, dlon_rad_ = 0.0;
   std::size_t n_lat_ = 0, n_lon_ = 0;
   std::vector<double> density_;  ///< [i * n_lon_ + j]
