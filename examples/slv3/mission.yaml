@@ -132,6 +132,12 @@ range_safety:
     - name: sri_lanka
       polygon: [[9.8 deg, 80.0 deg], [9.0 deg, 81.3 deg], [7.5 deg, 82.0 deg], [6.0 deg, 81.9 deg],
                 [5.9 deg, 80.5 deg], [6.5 deg, 79.8 deg], [8.3 deg, 79.7 deg], [9.8 deg, 80.0 deg]]
+  # The spent first stage must come down in a box of sea off the coast, 30-70 km from the pad.
+  drop_zones:
+    - name: stage1_box
+      part: stage1
+      polygon: [[13.2 deg, 80.4 deg], [13.2 deg, 80.8 deg], [13.6 deg, 80.8 deg],
+                [13.6 deg, 80.4 deg], [13.2 deg, 80.4 deg]]
   # Casualty expectation over an illustrative population grid around the pad (population.csv),
   # for the spent parts and for a failure anywhere along the flight (2 % over the flight, 20 m^2
   # of debris dispersed by 2 km about the IIP).

@@ -49,7 +49,7 @@ nlohmann::json zone(const nlohmann::json& summary, const std::string& name) {
   return nullptr;
 }
 
-TEST(RangeSafetyZones, TheNominalSlv3FlightStaysInItsCorridorAndOffSriLanka) {
+TEST(RangeSafetyZones, TheNominalSlv3FlightStaysInItsZones) {
   const fs::path out = fresh_dir("simspace_zones_nominal");
   const std::string mission = (testing::source_dir() / "examples/slv3/mission.yaml").string();
   ASSERT_EQ(cli(fmt::format("run '{}' --dof 3 -q -o '{}'", mission, out.string()), out.string() + ".err"), 0);
@@ -57,6 +57,8 @@ TEST(RangeSafetyZones, TheNominalSlv3FlightStaysInItsCorridorAndOffSriLanka) {
   EXPECT_TRUE(s["range_safety"]["violations"].empty());
   EXPECT_GT(zone(s, "bay_of_bengal")["margin_m"].get<double>(), 0.0);
   EXPECT_GT(zone(s, "sri_lanka")["margin_m"].get<double>(), 100e3);
+  // Stage 1 lands inside its drop zone, some 18 km from the box's nearest edge.
+  EXPECT_GT(zone(s, "stage1_box")["margin_m"].get<double>(), 10e3);
   EXPECT_TRUE(s["range_safety"]["casualties"]["within_limit"].get<bool>());
   // The maps draw the zones: a GeoJSON Polygon and a KML Placemark named sri_lanka.
   const nlohmann::json geo = nlohmann::json::parse(std::ifstream(out / "ground_track.geojson"));
