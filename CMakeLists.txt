@@ -35,7 +35,7 @@ simspace_add_layer(vehicle DEPENDS core daveml math)
 simspace_add_layer(analysis DEPENDS core math)
 simspace_add_layer(flow DEPENDS core math vehicle)
 simspace_add_layer(dynamics DEPENDS core env flow math vehicle)
-simspace_add_layer(guidance DEPENDS core dynamics flow math)
+simspace_add_layer(guidance DEPENDS core dynamics env flow math)
 simspace_add_layer(sim DEPENDS analysis core dynamics env flow guidance math ode vehicle)
 simspace_add_layer(safety DEPENDS core env math ode sim vehicle)
 # Debian ships two NLoptConfig.cmake (C: cmake/nlopt, C++: cmake/nlopt_cxx); we need the C++ one.

@@ -35,6 +35,12 @@ void DiscreteState::begin_phase(std::size_t phase, double t_s, const Mat3& dcm_b
   phase_ = phase;
   phase_start_s_ = t_s;
   dcm_at_phase_start_ = dcm_body_from_eci;
+  steering_program_ = SteeringProgram{};
+  ++version_;
+}
+
+void DiscreteState::set_steering_program(const SteeringProgram& program) {
+  steering_program_ = program;
   ++version_;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "simspace/flow/steering_program.hpp"
 #include "simspace/math/types.hpp"
 #include "simspace/vehicle/vehicle.hpp"
 
@@ -31,6 +32,8 @@ class DiscreteState {
   std::size_t phase() const noexcept { return phase_; }
   double phase_start_s() const noexcept { return phase_start_s_; }
   const Mat3& dcm_body_from_eci_at_phase_start() const noexcept { return dcm_at_phase_start_; }
+  /// The explicit guidance's thrust-direction program (invalid until its first cycle).
+  const SteeringProgram& steering_program() const noexcept { return steering_program_; }
   /// Incremented by every mutator.
   std::uint64_t version() const noexcept { return version_; }
 
@@ -42,6 +45,8 @@ class DiscreteState {
   void shut_down(std::size_t i);
   /// Starts phase `phase` at `t_s` with the body attitude `dcm_body_from_eci` [ECI -> body].
   void begin_phase(std::size_t phase, double t_s, const Mat3& dcm_body_from_eci);
+  /// Sets the thrust-direction program (an explicit guidance cycle).
+  void set_steering_program(const SteeringProgram& program);
 
  private:
   vehicle::AttachedSet attached_;
@@ -50,6 +55,7 @@ class DiscreteState {
   std::size_t phase_ = 0;
   double phase_start_s_ = 0.0;
   Mat3 dcm_at_phase_start_ = Mat3::Identity();
+  SteeringProgram steering_program_;
   std::uint64_t version_ = 0;
 };
 

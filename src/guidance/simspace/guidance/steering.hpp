@@ -16,6 +16,7 @@
 #include <optional>
 #include <vector>
 
+#include "simspace/flow/steering_program.hpp"
 #include "simspace/math/interp/table.hpp"
 #include "simspace/math/rotations.hpp"
 #include "simspace/math/types.hpp"
@@ -40,6 +41,8 @@ struct GuidanceInput {
   /// feed-forward; zero when the caller has none, which drops gravity from that rate).
   Vec3 gravity_eci_m_s2 = Vec3::Zero();
   double earth_rate_rad_s = 0.0;  ///< earth rotation rate about ECI z [rad/s]
+  /// The explicit guidance's thrust-direction program (the discrete state's; ExplicitSteering).
+  flow::SteeringProgram steering_program{};
 };
 
 /// A commanded attitude and its feed-forward rate.

@@ -33,6 +33,7 @@ GuidanceInput translational_input(const dynamics::FlightVariables& v, const Stee
   in.v_rel_ned_m_s = get3(ws, v.v_air_ned);
   in.dcm_body_from_eci_at_phase_start = ws.discrete().dcm_body_from_eci_at_phase_start();
   in.earth_rate_rad_s = s.earth_rate_rad_s;
+  in.steering_program = ws.discrete().steering_program();
   return in;
 }
 

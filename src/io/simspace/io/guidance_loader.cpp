@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "simspace/guidance/orbital_steering.hpp"
 #include "simspace/io/loader_support.hpp"
 #include "simspace/io/table_loader.hpp"
 
@@ -105,6 +106,17 @@ std::shared_ptr<const SteeringLaw> read_law(const ModelChoice& c, double azimuth
       g.min_speed_m_s = read_in_or(p, "min_speed", ranges::k_min_speed, g.min_speed_m_s);
       return std::make_shared<GravityTurn>(g);
     }
+    if (c.name == "explicit") {
+      return std::make_shared<ExplicitSteering>(roll(p));
+    }
+    if (c.name == "prograde") {
+      return std::make_shared<Prograde>(roll(p),
+                                        read_in_or(p, "min_speed", ranges::k_min_speed, 1.0));
+    }
+    if (c.name == "lvlh") {
+      const Vec3 a = read_vec3_in(p, {"yaw", "pitch", "roll"}, ranges::k_attitude_angle);
+      return std::make_shared<LvlhAttitude>(a[0], a[1], a[2]);
+    }
     if (c.name == "pitch_rate") {
       return std::make_shared<PitchRate>(
           PitchRateConfig{azimuth_rad, read_in(p, "rate", ranges::k_steering_rate), roll(p)});
@@ -158,6 +170,47 @@ std::shared_ptr<const SteeringLaw> read_law(const ModelChoice& c, double azimuth
   });
 }
 
+/// The `target` of an explicit guidance: an orbit (perigee_altitude, apogee_altitude and an
+/// optional insertion_altitude inside them) or an insertion state (altitude, speed,
+/// flight_path_angle), with the plane's inclination and optional raan.
+GuidanceTarget read_target(const ConfigNode& t) {
+  GuidanceTarget g;
+  if (t.has("perigee_altitude") || t.has("apogee_altitude")) {
+    g.kind = GuidanceTarget::Kind::orbit;
+    g.perigee_altitude_m = read_in(t, "perigee_altitude", ranges::k_orbit_altitude);
+    g.apogee_altitude_m = read_in(t, "apogee_altitude", ranges::k_orbit_altitude);
+    if (g.apogee_altitude_m < g.perigee_altitude_m) {
+      fail_at(t.at("apogee_altitude"), "the apogee altitude is below the perigee altitude");
+    }
+    if (const ConfigNode* flown = t.find("apsides")) {
+      g.flown_apsides = flown->as_one_of({"osculating", "flown"}) == "flown";
+    }
+    if (const ConfigNode* ins = t.find("insertion_altitude")) {
+      g.insertion_altitude_m = read_in(*ins, ranges::k_orbit_altitude);
+      if (*g.insertion_altitude_m < g.perigee_altitude_m ||
+          *g.insertion_altitude_m > g.apogee_altitude_m) {
+        fail_at(*ins, "the insertion altitude must lie between the perigee and apogee "
+                      "altitudes (the orbit passes there)");
+      }
+      if (g.flown_apsides) {
+        fail_at(*ins, "an insertion altitude fixes the cut-off state: it cannot be moved to "
+                      "correct the flown apsides (apsides: flown); remove one of the two");
+      }
+    }
+  } else if (t.has("altitude")) {
+    g.kind = GuidanceTarget::Kind::insertion;
+    g.altitude_m = read_in(t, "altitude", ranges::k_orbit_altitude);
+    g.speed_m_s = read_in(t, "speed", ranges::k_insertion_speed);
+    g.flight_path_rad = read_in_or(t, "flight_path_angle", ranges::k_flight_path_angle, 0.0);
+  } else {
+    fail_at(t, "expected an orbit {perigee_altitude, apogee_altitude, inclination} or an "
+               "insertion state {altitude, speed, flight_path_angle, inclination}");
+  }
+  g.inclination_rad = read_in(t, "inclination", ranges::k_inclination);
+  if (const ConfigNode* raan = t.find("raan")) g.raan_rad = read_in(*raan, ranges::k_raan);
+  return g;
+}
+
 AxisLimits read_limits(const ConfigNode& p) {
   AxisLimits l;
   l.moment_max_Nm = read_axes_in(p, "max_moment", ranges::k_max_moment, k_inf);
@@ -186,7 +239,8 @@ std::shared_ptr<const SteeringLaw> read_steering(const ConfigNode& node,
   const ModelChoice c = read_choice(
       node,
       {"none", "vertical_rise", "gravity_turn", "hold_attitude", "pitch_rate", "pitch_kick",
-       "linear_tangent", "bilinear_tangent", "euler_angles", "euler_rates"},
+       "linear_tangent", "bilinear_tangent", "euler_angles", "euler_rates", "explicit", "prograde",
+       "lvlh"},
       {"spin"});
   std::shared_ptr<const SteeringLaw> law = read_law(c, launch_azimuth_rad);
   const ConfigNode* spin = node.is_map() ? node.find("spin") : nullptr;
@@ -204,6 +258,27 @@ std::shared_ptr<const SteeringLaw> read_steering(const ConfigNode& node,
     s.roll_at_phase_start_rad = roll(*spin);
   }
   return located(*spin, [&] { return std::make_shared<Spin>(law, s); });
+}
+
+std::shared_ptr<const ExplicitGuidanceConfig> read_explicit_guidance(const ConfigNode& node) {
+  const ConfigNode* p = node.is_map() ? node.find("explicit") : nullptr;
+  if (p == nullptr) return nullptr;
+  if (!p->is_map()) fail_at(*p, "expected {target: {...}, cycle: 1 s, ...}");
+  auto cfg = std::make_shared<ExplicitGuidanceConfig>();
+  cfg->target = read_target(p->at("target", "the orbit or insertion state to reach"));
+  cfg->cycle_s = read_in_or(*p, "cycle", ranges::k_guidance_cycle, cfg->cycle_s);
+  cfg->freeze_s = read_in_or(*p, "freeze", ranges::k_freeze_time, cfg->freeze_s);
+  cfg->roll_rad = roll(*p);
+  ExplicitGuidanceOptions& o = cfg->options;
+  o.predictor_step_s = read_in_or(*p, "predictor_step", ranges::k_predictor_step,
+                                  o.predictor_step_s);
+  o.tolerance = read_in_or(*p, "tolerance", ranges::k_guidance_tolerance, o.tolerance);
+  if (const ConfigNode* it = p->find("max_iterations")) {
+    const int n = it->as_int();
+    if (n < 1 || n > 1000) fail_at(*it, "expected an iteration count in [1, 1000]");
+    o.max_iterations = n;
+  }
+  return cfg;
 }
 
 std::shared_ptr<const ControlLaw> read_control(const ConfigNode& node) {

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "simspace/guidance/control.hpp"
+#include "simspace/guidance/orbit_target.hpp"
 #include "simspace/guidance/steering.hpp"
 #include "simspace/io/config_node.hpp"
 
@@ -18,6 +19,11 @@ namespace simspace::io {
 /// for `none`. Throws InputError with file, line and key for bad input.
 std::shared_ptr<const guidance::SteeringLaw> read_steering(const ConfigNode& node,
                                                            double launch_azimuth_rad);
+
+/// The explicit guidance of a phase's `guidance:` node ({explicit: {target, cycle, freeze,
+/// roll, predictor_step, tolerance, max_iterations}}), or nullptr when it has none.
+std::shared_ptr<const guidance::ExplicitGuidanceConfig> read_explicit_guidance(
+    const ConfigNode& node);
 
 /// The control law written at `node`: none | ideal_torque | pd | tvc | tvc_and_roll_jets.
 /// Returns nullptr for `none`.

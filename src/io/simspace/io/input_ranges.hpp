@@ -118,6 +118,7 @@ inline constexpr Range k_time_since_ignition =
 inline constexpr Range k_thrust = non_negative("a thrust", Dim::force);
 inline constexpr Range k_positive_thrust = positive("a thrust", Dim::force);
 /// Electric thrusters reach 1e4 s.
+inline constexpr Range k_thrust_scale = closed("a thrust scale", Dim::dimensionless, 0.01, 10.0);
 inline constexpr Range k_isp = positive("a specific impulse", Dim::time, 1.0e5);
 inline constexpr Range k_design_pressure = non_negative("a design pressure", Dim::pressure, 1.0e7);
 inline constexpr Range k_reference_pressure =
@@ -166,6 +167,21 @@ inline constexpr Range k_flight_path_angle =
     magnitude("a flight-path angle", Dim::angle, 90.0 * k_deg);
 
 // ---- Guidance and control -------------------------------------------------------------------
+// Explicit guidance and orbital end conditions (guidance: {explicit: ...}, end: {...})
+inline constexpr Range k_orbit_altitude = closed("an orbit altitude", Dim::length, -1.0e6, 1.0e9);
+inline constexpr Range k_insertion_speed = positive("an insertion speed", Dim::speed, 1.0e5);
+inline constexpr Range k_inclination = closed("an inclination", Dim::angle, 0.0, 180.0 * k_deg);
+inline constexpr Range k_raan =
+    magnitude("a right ascension of the ascending node", Dim::angle, 360.0 * k_deg);
+inline constexpr Range k_guidance_cycle = closed("a guidance cycle", Dim::time, 1.0e-3, 1.0e3);
+inline constexpr Range k_freeze_time = non_negative("a freeze time", Dim::time, 1.0e4);
+inline constexpr Range k_predictor_step = closed("a predictor step", Dim::time, 1.0e-3, 1.0e3);
+inline constexpr Range k_guidance_tolerance =
+    closed("a guidance tolerance", Dim::dimensionless, 1.0e-8, 1.0e3);
+inline constexpr Range k_semi_major_axis = magnitude("a semi-major axis", Dim::length, 1.0e12);
+inline constexpr Range k_specific_energy =
+    magnitude("a specific energy", Dim::speed.pow(2), 1.0e12);
+inline constexpr Range k_eccentricity = closed("an eccentricity", Dim::dimensionless, 0.0, 1.0e3);
 inline constexpr Range k_min_speed = positive("a least speed", Dim::speed, 1.0e3);
 /// A commanded pitch or Euler rate: one turn a second is far beyond any launcher.
 inline constexpr Range k_steering_rate =

@@ -203,7 +203,7 @@ struct EndKey {
   const Range* range;
 };
 
-constexpr std::array<EndKey, 8> k_crossings{{
+constexpr std::array<EndKey, 14> k_crossings{{
     {"time", sim::EndCondition::Kind::mission_time, &ranges::k_end_time},
     {"time_in_phase", sim::EndCondition::Kind::phase_time, &ranges::k_end_time},
     {"altitude", sim::EndCondition::Kind::altitude, &ranges::k_altitude},
@@ -212,6 +212,12 @@ constexpr std::array<EndKey, 8> k_crossings{{
     {"mach", sim::EndCondition::Kind::mach, &ranges::k_mach},
     {"dynamic_pressure", sim::EndCondition::Kind::dynamic_pressure, &ranges::k_dynamic_pressure},
     {"flight_path_angle", sim::EndCondition::Kind::flight_path_angle, &ranges::k_flight_path_angle},
+    {"apogee_altitude", sim::EndCondition::Kind::apogee_altitude, &ranges::k_orbit_altitude},
+    {"perigee_altitude", sim::EndCondition::Kind::perigee_altitude, &ranges::k_orbit_altitude},
+    {"semi_major_axis", sim::EndCondition::Kind::semi_major_axis, &ranges::k_semi_major_axis},
+    {"specific_energy", sim::EndCondition::Kind::specific_energy, &ranges::k_specific_energy},
+    {"eccentricity", sim::EndCondition::Kind::eccentricity, &ranges::k_eccentricity},
+    {"inclination", sim::EndCondition::Kind::inclination, &ranges::k_inclination},
 }};
 
 std::vector<sim::EndCondition> read_end(const ConfigNode& node, const vehicle::Vehicle& veh) {
@@ -237,6 +243,10 @@ std::vector<sim::EndCondition> read_end(const ConfigNode& node, const vehicle::V
         fail_at(entry, "apogee: false ends nothing; remove the key or write apogee: true");
       }
       c.kind = sim::EndCondition::Kind::apogee;
+    } else if (entry.name() == "guidance") {
+      if (entry.as_one_of({"cutoff"}) != "cutoff") fail_at(entry, "expected guidance: cutoff");
+      c.kind = sim::EndCondition::Kind::guidance_cutoff;
+      c.label = "end.guidance_cutoff";
     } else if (entry.name() == "variable") {
       c.kind = sim::EndCondition::Kind::variable;
       c.variable = entry.at("name", "a scalar flight variable name").as_string();
@@ -249,8 +259,9 @@ std::vector<sim::EndCondition> read_end(const ConfigNode& node, const vehicle::V
       throw InputError(entry.where(),
                        "unknown end condition '" + entry.name() +
                            "'; expected one of: time, time_in_phase, altitude, inertial_speed, "
-                           "relative_speed, mach, dynamic_pressure, flight_path_angle, burnout, "
-                           "apogee, variable");
+                           "relative_speed, mach, dynamic_pressure, flight_path_angle, apogee_altitude, "
+                           "perigee_altitude, semi_major_axis, specific_energy, eccentricity, "
+                           "inclination, burnout, apogee, guidance, variable");
     }
     out.push_back(std::move(c));
   }
@@ -332,6 +343,7 @@ sim::PhaseConfig read_phase(const ConfigNode& node, const PhaseContext& ctx, boo
   }
   if (const ConfigNode* guidance = phase_entry(node, ctx, "guidance")) {
     phase.steering = read_steering(*guidance, ctx.launch.azimuth_rad);
+    phase.explicit_guidance = read_explicit_guidance(*guidance);
   }
   const bool three_dof = ctx.simulation.config.dof == sim::Dof::three;
   if (three_dof && !phase.steering) {

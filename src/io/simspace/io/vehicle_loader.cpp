@@ -47,6 +47,7 @@ vehicle::SolidMotorConfig read_solid(const ConfigNode& m, std::string name,
   }
   std::tie(c.misalignment_xi_rad, c.misalignment_eta_rad) = read_misalignment(m);
   c.thrust_point_body_m = read_vec3_in_or_zero(m, "thrust_point", k_xyz, ranges::k_body_station);
+  c.thrust_scale = read_in_or(m, "thrust_scale", ranges::k_thrust_scale, 1.0);
   return c;
 }
 
@@ -81,6 +82,7 @@ vehicle::LiquidMotorConfig read_liquid(const ConfigNode& m, std::string name) {
   c.tank = m.get_or("tank", "");
   std::tie(c.misalignment_xi_rad, c.misalignment_eta_rad) = read_misalignment(m);
   c.thrust_point_body_m = read_vec3_in_or_zero(m, "thrust_point", k_xyz, ranges::k_body_station);
+  c.thrust_scale = read_in_or(m, "thrust_scale", ranges::k_thrust_scale, 1.0);
   return c;
 }
 

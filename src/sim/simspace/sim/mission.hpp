@@ -14,6 +14,7 @@
 #include "simspace/env/gravity.hpp"
 #include "simspace/env/wind.hpp"
 #include "simspace/guidance/control.hpp"
+#include "simspace/guidance/orbit_target.hpp"
 #include "simspace/guidance/steering.hpp"
 #include "simspace/math/geodetic.hpp"
 #include "simspace/ode/integrate.hpp"
@@ -79,6 +80,14 @@ struct EndCondition {
     burnout,            ///< motor `motor` burns out (curve ended or propellant gone)
     apogee,             ///< radial velocity falls through zero
     variable,           ///< flight variable `variable` (scalar) crosses value
+    // Osculating two-body elements of (r, v) with environment.mu (docs/mission-format.md):
+    apogee_altitude,    ///< apogee radius minus the equatorial radius crosses value [m]
+    perigee_altitude,   ///< perigee radius minus the equatorial radius crosses value [m]
+    semi_major_axis,    ///< a crosses value [m] (a hyperbola's a < 0)
+    specific_energy,    ///< v^2 / 2 - mu / r crosses value [J/kg]
+    eccentricity,       ///< e crosses value
+    inclination,        ///< i crosses value [rad]
+    guidance_cutoff,    ///< the phase's explicit guidance cuts its engines off (target reached)
   };
   Kind kind = Kind::phase_time;
   double value = 0.0;
@@ -96,6 +105,9 @@ struct PhaseConfig {
   std::vector<std::string> jettison;  ///< stages and items dropped at phase start
   /// Commanded attitude. Required in 3-DOF; in 6-DOF null means no command (free body).
   std::shared_ptr<const guidance::SteeringLaw> steering;
+  /// Explicit closed-loop guidance (its steering is then a guidance::ExplicitSteering, which
+  /// follows the program the guidance cycles compute; sim/guidance_cycle.hpp); null: none.
+  std::shared_ptr<const guidance::ExplicitGuidanceConfig> explicit_guidance;
   /// Control law (6-DOF only); null: no control forces or moments.
   std::shared_ptr<const guidance::ControlLaw> control;
   /// Aerodynamic model of this phase; null: no aerodynamic forces.

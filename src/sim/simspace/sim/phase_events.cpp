@@ -5,6 +5,7 @@
 #include <functional>
 #include <utility>
 
+#include "simspace/analysis/orbital_elements.hpp"
 #include "simspace/core/error.hpp"
 
 namespace simspace::sim {
@@ -69,12 +70,43 @@ VarId watched_variable(const FlightModel& model, const PhaseConfig& phase, const
   return id;
 }
 
+bool is_orbital(EndCondition::Kind kind) {
+  using K = EndCondition::Kind;
+  return kind == K::apogee_altitude || kind == K::perigee_altitude ||
+         kind == K::semi_major_axis || kind == K::specific_energy || kind == K::eccentricity ||
+         kind == K::inclination;
+}
+
+/// The witness of an end condition on an osculating element of (r, v), less its value.
+Witness orbital_witness(const FlightModel& model, const EndCondition& c) {
+  using K = EndCondition::Kind;
+  const StateLayout l = model.layout();
+  const double mu = model.mission().environment.mu_m3_s2;
+  const double r_eq = model.mission().environment.shape.a_m;
+  const double value = c.value;
+  const K kind = c.kind;
+  return [l, mu, r_eq, value, kind](double, const VecX& x) {
+    const analysis::OrbitalElements e =
+        analysis::orbital_elements(x.segment<3>(l.r), x.segment<3>(l.v), mu);
+    // An open orbit has no apogee: its witness stays far above any value.
+    const double apogee = std::isfinite(e.apogee_radius_m) ? e.apogee_radius_m - r_eq : 1e30;
+    const double element = kind == K::apogee_altitude    ? apogee
+                           : kind == K::perigee_altitude ? e.perigee_radius_m - r_eq
+                           : kind == K::semi_major_axis  ? e.semi_major_axis_m
+                           : kind == K::specific_energy  ? e.specific_energy_j_kg
+                           : kind == K::eccentricity     ? e.eccentricity
+                                                         : e.inclination_rad;
+    return element - value;
+  };
+}
+
 /// The witness of a state-crossing end condition (every kind but the times and burnout).
 Witness crossing_witness(FlightSystem& system, const PhaseConfig& phase,
                                     const EndCondition& c) {
   using K = EndCondition::Kind;
   const StateLayout l = system.model().layout();
   const double value = c.value;
+  if (is_orbital(c.kind)) return orbital_witness(system.model(), c);
   switch (c.kind) {
     case K::inertial_speed:
       return [l, value](double, const VecX& x) { return x.segment<3>(l.v).norm() - value; };
@@ -122,6 +154,8 @@ PhaseEvents make_phase_events(FlightSystem& system, const PhaseConfig& phase,
       }
       burnout_is_phase_end[i] = 1;
       add_burnout(model, ds, i, tag, out);
+    } else if (c.kind == K::guidance_cutoff) {
+      continue;  // scheduled by the phase runner from its guidance's solution
     } else {
       const ode::Direction dir = c.kind == K::apogee ? ode::Direction::falling : c.direction;
       out.events.push_back({tag.name, crossing_witness(system, phase, c), dir});

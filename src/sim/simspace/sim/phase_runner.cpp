@@ -51,6 +51,13 @@ void apply_transitions(const vehicle::Vehicle& veh, const PhaseConfig& phase, do
 
 namespace {
 
+/// Whether t is a time of the output grid k * interval (within rounding).
+bool on_output_grid(double t, double interval) {
+  if (!(interval > 0.0)) return false;
+  const double k = std::round(t / interval);
+  return std::abs(k * interval - t) <= 1e-9 * std::max(1.0, std::abs(t));
+}
+
 /// A phase whose every end is a mission time at or before `t`: none of them can occur.
 bool ends_are_past(const PhaseConfig& phase, double t) {
   return !phase.end.empty() &&
@@ -126,7 +133,12 @@ PhaseOutcome PhaseRunner::fly(std::size_t p, double& t, VecX& x, const Mat3* sta
   auto stepper = ode::make_stepper(phase.integrator.method, phase.integrator.options);
   PhaseOutcome out;
   out.start_attitude = attitude;
+  guidance_.reset();
   try {
+    if (phase.explicit_guidance) {
+      guidance_.emplace(model_, p);
+      guidance_->update(system_, ds_, t, x);
+    }
     record(t, x);  // the phase's first row, after its transitions
     if (ends_are_past(phase, t)) {
       stop(out, StopReason::end_unreachable,
@@ -144,6 +156,7 @@ PhaseOutcome PhaseRunner::fly(std::size_t p, double& t, VecX& x, const Mat3* sta
     out.message = fmt::format("phase '{}': {}", phase.name, e.what());
   }
   system_.set_phase(nullptr, t);  // the computation ends with this call
+  guidance_.reset();
   return out;
 }
 
@@ -151,7 +164,8 @@ bool PhaseRunner::integrate_to_next_event(const PhaseConfig& phase, ode::Stepper
                                           double& t, VecX& x, PhaseOutcome& out) {
   const SimulationConfig& sim = model_.mission().simulation;
   shut_down_empty_tanks(x);
-  const PhaseEvents ev = make_phase_events(system_, phase, ds_);
+  PhaseEvents ev = make_phase_events(system_, phase, ds_);
+  add_guidance_instants(phase, ev);
   double t_stop = sim.max_time_s;
   for (const ScheduledEvent& s : ev.scheduled) {
     if (s.t_s > t && s.t_s < t_stop) t_stop = s.t_s;
@@ -200,6 +214,12 @@ bool PhaseRunner::integrate_to_next_event(const PhaseConfig& phase, ode::Stepper
   for (const ScheduledEvent& s : ev.scheduled) {
     if (s.t_s > t_call && s.t_s <= reach) happened.push_back(s.tag);
   }
+  if (!happened.empty() && on_output_grid(t, sim.output_interval_s) &&
+      std::all_of(happened.begin(), happened.end(), [](const EventTag& tag) {
+        return tag.kind == EventKind::guidance_cycle;
+      })) {
+    record(t, x, true);  // a grid row the call's end would otherwise drop: no event records it
+  }
   if (happened.empty()) {
     stop(out, StopReason::max_time,
          fmt::format("maximum time {} s (simulation.max_time) reached in phase '{}'{}", t,
@@ -208,6 +228,28 @@ bool PhaseRunner::integrate_to_next_event(const PhaseConfig& phase, ode::Stepper
     return false;
   }
   return handle_events(phase, std::move(happened), t, x, out);
+}
+
+void PhaseRunner::add_guidance_instants(const PhaseConfig& phase, PhaseEvents& ev) const {
+  if (!guidance_) return;
+  if (const auto next = guidance_->next_cycle_s()) {
+    ev.scheduled.push_back({*next, {EventKind::guidance_cycle, false, "guidance_cycle", -1}});
+  }
+  const bool ends_on_cutoff =
+      std::any_of(phase.end.begin(), phase.end.end(), [](const EndCondition& c) {
+        return c.kind == EndCondition::Kind::guidance_cutoff;
+      });
+  if (const auto cutoff = guidance_->cutoff_s(); cutoff && ends_on_cutoff) {
+    ev.scheduled.push_back(
+        {*cutoff, {EventKind::guidance_cutoff, true, "end.guidance_cutoff", -1}});
+  }
+}
+
+void PhaseRunner::shut_down_burning() {
+  const vehicle::Vehicle& veh = *model_.mission().vehicle;
+  for (std::size_t i = 0; i < veh.motor_count(); ++i) {
+    if (ds_.burning(veh, i)) ds_.shut_down(i);
+  }
 }
 
 void PhaseRunner::stop_at_step_limit(PhaseOutcome& out, const PhaseConfig& phase, double t,
@@ -230,7 +272,16 @@ bool PhaseRunner::handle_events(const PhaseConfig& phase, std::vector<EventTag> 
   for (const EventTag& tag : happened) {
     if (tag.motor >= 0) ds_.shut_down(static_cast<std::size_t>(tag.motor));
   }
+  // A guidance cycle that coincides with the phase's end is moot; alone, it is not recorded.
+  const bool ends = std::any_of(happened.begin(), happened.end(), [](const EventTag& tag) {
+    return tag.ends_phase || tag.kind == EventKind::ground_impact;
+  });
   for (const EventTag& tag : happened) {
+    if (tag.kind == EventKind::guidance_cycle) {
+      if (!ends) guidance_->update(system_, ds_, t, x);
+      continue;
+    }
+    if (tag.kind == EventKind::guidance_cutoff) shut_down_burning();
     record_event(out, phase, tag, t, x);
     if (tag.kind == EventKind::ground_impact) {
       out.stop = StopReason::ground_impact;

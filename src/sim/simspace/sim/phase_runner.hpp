@@ -9,6 +9,7 @@
 
 #include "simspace/ode/stepper.hpp"
 #include "simspace/sim/flight_model.hpp"
+#include "simspace/sim/guidance_cycle.hpp"
 #include "simspace/sim/phase_events.hpp"
 #include "simspace/sim/run.hpp"
 
@@ -60,6 +61,10 @@ class PhaseRunner {
                     const VecX& x);
   /// Liquid motors ignited on an empty tank burn out at once.
   void shut_down_empty_tanks(const VecX& x);
+  /// The explicit guidance's next cycle and, for a phase ending on it, its cut-off.
+  void add_guidance_instants(const PhaseConfig& phase, PhaseEvents& ev) const;
+  /// Shuts down every motor burning (the explicit guidance's cut-off).
+  void shut_down_burning();
 
   FlightSystem& system_;
   const FlightModel& model_;
@@ -68,6 +73,7 @@ class PhaseRunner {
   const RunOptions& options_;
   std::size_t phase_index_ = 0;
   bool last_phase_ = false;
+  std::optional<GuidanceCycle> guidance_;  ///< the current phase's explicit guidance, if any
 };
 
 /// Applies a phase's transitions (paper §2.6: jettison, cut off, ignite) at time t.

@@ -26,6 +26,10 @@ std::string to_string(EventKind kind) {
       return "step_limit";
     case EventKind::end_unreachable:
       return "end_unreachable";
+    case EventKind::guidance_cutoff:
+      return "guidance_cutoff";
+    case EventKind::guidance_cycle:
+      return "guidance_cycle";
   }
   return "unknown";
 }

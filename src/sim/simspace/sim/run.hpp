@@ -43,6 +43,8 @@ enum class EventKind {
   max_time,       ///< simulation.max_time_s reached
   step_limit,     ///< the integrator's step limit reached
   end_unreachable,  ///< a phase started after every end time it has
+  guidance_cutoff,  ///< explicit guidance cut the engines off: its target reached (ends the phase)
+  guidance_cycle,   ///< an explicit guidance cycle (internal: not recorded)
 };
 
 /// The text of an event kind ("end_condition", "burnout", ...), as summary.json writes it.

@@ -158,6 +158,10 @@ void SequenceWalk::check_ends(const PhaseConfig& phase) {
       fault("end.time", 0, fmt::format("mission time {} s is not after the earliest start of "
                                        "this phase ({} s): the end cannot occur",
                                        c.value, earliest_start_s_));
+    } else if (c.kind == K::guidance_cutoff && !phase.explicit_guidance) {
+      fault("end.guidance_cutoff", 0,
+            "the phase has no explicit guidance (guidance: {explicit: ...}) to cut its "
+            "engines off");
     } else if ((c.kind == K::mach || c.kind == K::dynamic_pressure) &&
                m_.environment.atmosphere == nullptr) {
       fault(c.kind == K::mach ? "end.mach" : "end.dynamic_pressure", 0,
@@ -175,6 +179,15 @@ void SequenceWalk::check_ends(const PhaseConfig& phase) {
   // one end of several may have.
   for (std::size_t i : burnouts) {
     burning_[i] = phase.end.size() == 1 ? Burning::no : Burning::maybe;
+  }
+  // The explicit guidance's cut-off shuts down every motor burning.
+  const bool cutoff = std::any_of(phase.end.begin(), phase.end.end(), [](const EndCondition& c) {
+    return c.kind == K::guidance_cutoff;
+  });
+  if (cutoff) {
+    for (Burning& b : burning_) {
+      if (b != Burning::no) b = phase.end.size() == 1 ? Burning::no : Burning::maybe;
+    }
   }
   if (only_times) earliest_start_s_ = std::max(earliest_start_s_, earliest_end_s);
 }

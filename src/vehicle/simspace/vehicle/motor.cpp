@@ -103,7 +103,10 @@ SolidMotor::SolidMotor(SolidMotorConfig config) : config_(std::move(config)) {
   require_misalignment(key, config_.misalignment_xi_rad, config_.misalignment_eta_rad);
   require_finite_point(key, config_.thrust_point_body_m);
 
-  burn_time_s_ = bp.back();
+  if (!(config_.thrust_scale > 0.0) || !std::isfinite(config_.thrust_scale)) {
+    throw InputError(key, "thrust_scale must be finite and > 0");
+  }
+  burn_time_s_ = bp.back() / config_.thrust_scale;
   total_impulse_Ns_ = integrate_over_breakpoints(config_.thrust_N_vs_time_s);
   if (!(total_impulse_Ns_ > 0.0)) {
     throw InputError(key, "thrust_N_vs_time_s has no impulse (its integral is not > 0)");
@@ -125,7 +128,8 @@ MotorOutput SolidMotor::evaluate(double t_since_ignition_s, double ambient_press
   }
   // A high-order interpolant may undershoot zero between breakpoints: neither thrust nor flow
   // may be negative.
-  const double curve_N = std::max(0.0, config_.thrust_N_vs_time_s(t_since_ignition_s));
+  const double k = config_.thrust_scale;
+  const double curve_N = k * std::max(0.0, config_.thrust_N_vs_time_s(k * t_since_ignition_s));
   MotorOutput out = idle_output(direction_body_, config_.thrust_point_body_m, false);
   out.thrust_N = pressure_corrected_thrust_N(curve_N, config_.design_pressure_pa,
                                              ambient_pressure_pa, config_.nozzle_exit_area_m2);
@@ -184,6 +188,12 @@ LiquidMotor::LiquidMotor(LiquidMotorConfig config) : config_(std::move(config)) 
     require_finite_at_least(key, "nozzle_exit_area_m2", config_.nozzle_exit_area_m2, 0.0, false);
     exit_area_m2_ = config_.nozzle_exit_area_m2;
   }
+  // The scale changes the flow through the same nozzle: thrust and flow by k, A_e kept.
+  if (!(config_.thrust_scale > 0.0) || !std::isfinite(config_.thrust_scale)) {
+    throw InputError(key, "thrust_scale must be finite and > 0");
+  }
+  config_.vacuum_thrust_N *= config_.thrust_scale;
+  if (config_.sea_level_thrust_N) *config_.sea_level_thrust_N *= config_.thrust_scale;
   if (config_.throttle_vs_time_s) {
     for (double throttle : config_.throttle_vs_time_s->data()) {
       if (throttle < 0.0) {

@@ -31,6 +31,9 @@ struct SolidMotorConfig {
   /// [rad], positive toward +z.
   double misalignment_eta_rad = 0.0;
   Vec3 thrust_point_body_m = Vec3::Zero();  ///< where the thrust acts, body axes [m]
+  /// Thrust and flow multiplier k > 0 at the same total impulse: T(t) = k T_curve(k t), the
+  /// burn lasting t_burn / k (a dispersion of the burn rate, e.g. with grain temperature).
+  double thrust_scale = 1.0;
 };
 
 /// A liquid rocket engine with constant vacuum specific impulse.
@@ -59,6 +62,9 @@ struct LiquidMotorConfig {
   /// Gravity constant in mdot = T / (g Isp) [m/s^2]; standard g0 by default (the NESC
   /// two-stage model, twostage_prop.dml, uses 9.8066).
   double isp_gravity_m_s2 = constants::k_g0_m_s2;
+  /// Thrust and flow multiplier k > 0 at the same specific impulse (vacuum and sea-level
+  /// thrust times k; the constructor applies it to vacuum_thrust_N and sea_level_thrust_N).
+  double thrust_scale = 1.0;
 };
 
 /// What a motor delivers at one instant.
@@ -97,7 +103,8 @@ class SolidMotor {
 
   const std::string& name() const noexcept { return config_.name; }    ///< motor name
   const SolidMotorConfig& config() const noexcept { return config_; }  ///< the input
-  double burn_time_s() const noexcept { return burn_time_s_; }  ///< last curve breakpoint [s]
+  /// Last curve breakpoint divided by thrust_scale [s].
+  double burn_time_s() const noexcept { return burn_time_s_; }
   /// Mission time of the burnout of a motor ignited at `ignition_time_s` [s]. The one
   /// expression for it: the run schedules the burnout there and the flight caps the time since
   /// ignition up to it, and both must round alike.
