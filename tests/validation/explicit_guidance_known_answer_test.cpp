@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "simspace/core/constants.hpp"
@@ -76,8 +77,12 @@ KnownAnswer solve_both(const hste::HsteTarget& target) {
   burn.max_burn_s = s2.propellant_kg / s2.mass_flow_kg_s;
   guidance::VerticalReference reference;
   reference.kind = guidance::VerticalReference::Kind::flat;
-  guidance::InsertionTarget insertion{target.altitude_m, target.speed_m_s, target.flight_path_rad,
-                                      Vec3::UnitY()};
+  guidance::InsertionTarget insertion;
+  insertion.kind = guidance::InsertionTarget::Kind::state;
+  insertion.altitude_m = target.altitude_m;
+  insertion.speed_m_s = target.speed_m_s;
+  insertion.flight_path_rad = target.flight_path_rad;
+  insertion.plane_normal = Vec3::UnitY();
   guidance::ExplicitGuidanceOptions options;
   options.predictor_step_s = 0.1;  // RK4 error ~1e-12 of the state over the burn
   options.tolerance = 1e-4;
@@ -103,8 +108,8 @@ TEST(ExplicitGuidanceKnownAnswer, FlatEarthVacuumReproducesTheHsteLinearTangentS
   EXPECT_NEAR(a, k.hste.controls.tan_a, k_relative_tol * std::abs(k.hste.controls.tan_a));
   EXPECT_NEAR(b, k.hste.controls.b_per_s, k_relative_tol * std::abs(k.hste.controls.b_per_s));
   EXPECT_NEAR(k.guided.t_go_s, k.burn_time_s, k_relative_tol * k.burn_time_s);
-  RecordProperty("A_hste", std::to_string(k.hste.controls.tan_a));
-  RecordProperty("A_guided", std::to_string(a));
+  std::printf("A %.12f / %.12f, B %.12e / %.12e 1/s, burn %.9f / %.9f s (HSTE / guidance)\n",
+              k.hste.controls.tan_a, a, k.hste.controls.b_per_s, b, k.burn_time_s, k.guided.t_go_s);
 }
 
 TEST(ExplicitGuidanceKnownAnswer, AClimbingInsertionAgreesToo) {

@@ -159,7 +159,7 @@ void SequenceWalk::check_ends(const PhaseConfig& phase) {
                                        "this phase ({} s): the end cannot occur",
                                        c.value, earliest_start_s_));
     } else if (c.kind == K::guidance_cutoff && !phase.explicit_guidance) {
-      fault("end.guidance_cutoff", 0,
+      fault("end.guidance", 0,
             "the phase has no explicit guidance (guidance: {explicit: ...}) to cut its "
             "engines off");
     } else if ((c.kind == K::mach || c.kind == K::dynamic_pressure) &&

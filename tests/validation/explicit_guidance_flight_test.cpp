@@ -1,0 +1,136 @@
+// The explicit guidance in flight (docs/guidance.md, "Explicit guidance"): the Delta II
+// 7920-class example with its second stage guided (examples/delta2/mission_guided.yaml), in
+// 3-DOF and 6-DOF, nominal and with every motor's thrust scaled by -3 % and +3 %, and the same
+// two-burn mission to 700 km. No steering constant or burn time is tuned: the guidance
+// computes them at every cycle.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "simspace/core/constants.hpp"
+#include "simspace/io/mission_loader.hpp"
+#include "simspace/sim/run.hpp"
+#include "simspace/sim/trajectory.hpp"
+#include "simspace_testing.hpp"
+
+namespace simspace {
+namespace {
+
+constexpr double k_deg = constants::k_deg;
+/// The figures: the target orbit within 1 km in perigee and apogee and 0.01 deg in
+/// inclination nominally, within 2 km with the thrust dispersed by 3 % and for the two-burn
+/// mission to 700 km.
+constexpr double k_nominal_km = 1.0;
+constexpr double k_dispersed_km = 2.0;
+constexpr double k_inclination_deg = 0.01;
+/// The guidance's own precision at cut-off: its tolerance is 1 m and 1 mm/s, and the cut-off
+/// is located to 1e-6 s; 0.1 km is far above that and far below a guidance error.
+constexpr double k_cutoff_km = 0.1;
+/// The open-loop mission with 3 % less or more thrust misses its orbit by more than this.
+constexpr double k_open_loop_miss_km = 10.0;
+/// The number of stages of examples/delta2/vehicle.yaml (one motor each).
+constexpr int k_stages = 11;
+
+struct Orbit {
+  double perigee_km, apogee_km, inclination_deg;
+};
+
+Orbit orbit_of(const sim::EventRecord& e) {
+  return {e.sample.at(sim::column_index("perigee_altitude")) / 1e3,
+          e.sample.at(sim::column_index("apogee_altitude")) / 1e3,
+          e.sample.at(sim::column_index("orbit_i")) / k_deg};
+}
+
+std::vector<std::string> with_thrust_scale(std::vector<std::string> overrides, double k) {
+  for (int s = 0; s < k_stages; ++s) {
+    overrides.push_back("vehicle.stages[" + std::to_string(s) +
+                        "].motors[0].thrust_scale=" + std::to_string(k));
+  }
+  return overrides;
+}
+
+sim::RunResult fly(const char* file, const std::vector<std::string>& overrides) {
+  const sim::FlightModel model(
+      io::load_mission(testing::source_dir() / "examples/delta2" / file, overrides));
+  return sim::run_mission(model);
+}
+
+/// The guidance cut-offs of a run, in order.
+std::vector<sim::EventRecord> cutoffs(const sim::RunResult& r) {
+  std::vector<sim::EventRecord> out;
+  std::copy_if(r.events.begin(), r.events.end(), std::back_inserter(out),
+               [](const sim::EventRecord& e) { return e.kind == sim::EventKind::guidance_cutoff; });
+  return out;
+}
+
+void expect_orbit(const Orbit& o, const Orbit& target, double tol_km, const std::string& label) {
+  std::printf("%s: %.3f x %.3f km, %.4f deg\n", label.c_str(), o.perigee_km, o.apogee_km,
+              o.inclination_deg);
+  EXPECT_NEAR(o.perigee_km, target.perigee_km, tol_km) << label;
+  EXPECT_NEAR(o.apogee_km, target.apogee_km, tol_km) << label;
+  EXPECT_NEAR(o.inclination_deg, target.inclination_deg, k_inclination_deg) << label;
+}
+
+const Orbit k_target{600.0, 600.0, 35.0};
+
+TEST(ExplicitGuidanceFlight, Delta2ReachesItsOrbitInThreeAndSixDof) {
+  for (const char* dof : {"simulation.dof=3", "simulation.dof=6"}) {
+    const sim::RunResult r = fly("mission_guided.yaml", {dof});
+    ASSERT_EQ(r.reason, sim::StopReason::completed) << dof << ": " << r.message;
+    ASSERT_EQ(cutoffs(r).size(), 2u) << "both burns end on the guidance's cut-off";
+    expect_orbit(orbit_of(r.events.back()), k_target, k_nominal_km, dof);
+  }
+}
+
+TEST(ExplicitGuidanceFlight, TheCutOffMeetsTheOsculatingTarget) {
+  // With the osculating apsides aimed at (no coast correction), the state at the first
+  // cut-off is on the 185 x 600 km transfer orbit to the guidance's precision.
+  const sim::RunResult r =
+      fly("mission_guided.yaml",
+          {"simulation.dof=3", "phases[10].guidance.explicit.target.apsides=osculating"});
+  const auto c = cutoffs(r);
+  ASSERT_FALSE(c.empty()) << r.message;
+  expect_orbit(orbit_of(c.front()), {185.0, 600.0, 35.0}, k_cutoff_km, "first cut-off");
+}
+
+TEST(ExplicitGuidanceFlight, ThrustDispersedByThreePercentStillReachesTheOrbit) {
+  for (double k : {0.97, 1.03}) {
+    for (const char* dof : {"simulation.dof=3", "simulation.dof=6"}) {
+      const std::string label = std::string(dof) + ", thrust x " + std::to_string(k);
+      const sim::RunResult guided = fly("mission_guided.yaml", with_thrust_scale({dof}, k));
+      ASSERT_EQ(guided.reason, sim::StopReason::completed) << label << ": " << guided.message;
+      expect_orbit(orbit_of(guided.events.back()), k_target, k_dispersed_km, "guided " + label);
+      // The open-loop mission, the same dispersion: tens of km off, or no orbit at all.
+      const sim::RunResult open = fly("mission.yaml", with_thrust_scale({dof}, k));
+      const Orbit o = orbit_of(open.events.back());
+      std::printf("open loop %s: %.1f x %.1f km (%s)\n", label.c_str(), o.perigee_km,
+                  o.apogee_km, sim::to_string(open.reason).c_str());
+      EXPECT_GT(std::max(std::abs(o.perigee_km - 600.0), std::abs(o.apogee_km - 600.0)),
+                k_open_loop_miss_km)
+          << label;
+    }
+  }
+}
+
+TEST(ExplicitGuidanceFlight, TwoBurnsToSevenHundredKilometres) {
+  // Transfer to 185 x 700 km, coast to apogee, circularise at 700 km: both burns cut off by
+  // the guidance.
+  for (const char* dof : {"simulation.dof=3", "simulation.dof=6"}) {
+    const sim::RunResult r =
+        fly("mission_guided.yaml", {dof, "phases[10].guidance.explicit.target.apogee_altitude=700 km",
+                                    "phases[12].guidance.explicit.target.perigee_altitude=700 km",
+                                    "phases[12].guidance.explicit.target.apogee_altitude=700 km"});
+    ASSERT_EQ(r.reason, sim::StopReason::completed) << dof << ": " << r.message;
+    ASSERT_EQ(cutoffs(r).size(), 2u) << dof;
+    expect_orbit(orbit_of(r.events.back()), {700.0, 700.0, 35.0}, k_dispersed_km,
+                 std::string(dof) + " to 700 km");
+  }
+}
+
+}  // namespace
+}  // namespace simspace
