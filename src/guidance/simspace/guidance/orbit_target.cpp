@@ -48,12 +48,27 @@ InsertionTarget orbit_target(double rp_m, double ra_m, double mu_m3_s2) {
 
 namespace {
 
-/// The extreme of the parabola through (-h, a), (0, b), (h, c), as an offset of b's value.
-double parabola_extreme(double a, double b, double c) {
-  const double curvature = a - 2.0 * b + c;
-  if (curvature == 0.0) return b;
-  const double x = 0.5 * (a - c) / curvature;  // in units of h, within [-1, 1] at an extreme
-  return b - 0.25 * (a - c) * x;
+/// The extreme value of the cubic Hermite interpolant of |r| over one step of length h from
+/// (f0, d0) to (f1, d1), values and time derivatives, where its derivative changes sign
+/// (an apsis inside the step). Error O(h^4) against the flight's own |r|.
+double hermite_extreme(double f0, double d0, double f1, double d1, double h) {
+  // f(s) = h00 f0 + h10 h d0 + h01 f1 + h11 h d1, s in [0, 1]; f'(s) = a s^2 + b s + c.
+  const double a = 6.0 * f0 + 3.0 * h * d0 - 6.0 * f1 + 3.0 * h * d1;
+  const double b = -6.0 * f0 - 4.0 * h * d0 + 6.0 * f1 - 2.0 * h * d1;
+  const double c = h * d0;
+  double s = 0.5;
+  if (std::abs(a) < 1e-12 * (std::abs(b) + std::abs(c))) {
+    s = -c / b;
+  } else {
+    const double disc = std::sqrt(std::max(0.0, b * b - 4.0 * a * c));
+    const double s1 = (-b + disc) / (2.0 * a);
+    const double s2 = (-b - disc) / (2.0 * a);
+    s = (s1 >= 0.0 && s1 <= 1.0) ? s1 : s2;
+  }
+  s = std::clamp(s, 0.0, 1.0);
+  const double s2 = s * s, s3 = s2 * s;
+  return (2 * s3 - 3 * s2 + 1) * f0 + (s3 - 2 * s2 + s) * h * d0 + (-2 * s3 + 3 * s2) * f1 +
+         (s3 - s2) * h * d1;
 }
 
 }  // namespace
@@ -66,11 +81,11 @@ std::pair<double, double> flown_apsides(const Vec3& r_m, const Vec3& v_m_s,
   if (!(energy < 0.0)) return {r0, std::numeric_limits<double>::infinity()};
   const double a = -mu_m3_s2 / (2.0 * energy);
   const double period_s = 2.0 * std::numbers::pi * std::sqrt(a * a * a / mu_m3_s2);
-  const int steps = static_cast<int>(std::ceil(period_s / step_s)) + 2;
-  const double h = period_s / (steps - 2);
+  const int steps = static_cast<int>(std::ceil(period_s / step_s)) + 1;
+  const double h = period_s / (steps - 1);
   Vec3 r = r_m;
   Vec3 v = v_m_s;
-  double prev = r0, cur = r0;
+  double f = r0, d = r.dot(v) / r0;  // |r| and d|r|/dt
   double lo = r0, hi = r0;
   for (int k = 0; k < steps; ++k) {
     // Classical fourth-order Runge-Kutta-Nystrom step of r'' = g(r).
@@ -78,14 +93,16 @@ std::pair<double, double> flown_apsides(const Vec3& r_m, const Vec3& v_m_s,
     const Vec3 a2 = gravity.acceleration(r + 0.5 * h * v + h * h / 8.0 * a1);
     const Vec3 a3 = gravity.acceleration(r + 0.5 * h * v + h * h / 8.0 * a2);
     const Vec3 a4 = gravity.acceleration(r + h * v + 0.5 * h * h * a3);
-    const Vec3 r_next = r + h * v + h * h / 6.0 * (a1 + a2 + a3);
+    r += h * v + h * h / 6.0 * (a1 + a2 + a3);
     v += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
-    r = r_next;
-    const double next = r.norm();
-    if (k > 0 && cur <= prev && cur <= next) lo = std::min(lo, parabola_extreme(prev, cur, next));
-    if (k > 0 && cur >= prev && cur >= next) hi = std::max(hi, parabola_extreme(prev, cur, next));
-    prev = cur;
-    cur = next;
+    const double f_next = r.norm();
+    const double d_next = r.dot(v) / f_next;
+    if (d < 0.0 && d_next >= 0.0) lo = std::min(lo, hermite_extreme(f, d, f_next, d_next, h));
+    if (d > 0.0 && d_next <= 0.0) hi = std::max(hi, hermite_extreme(f, d, f_next, d_next, h));
+    lo = std::min(lo, f_next);
+    hi = std::max(hi, f_next);
+    f = f_next;
+    d = d_next;
   }
   return {lo, hi};
 }

@@ -61,11 +61,11 @@ InsertionTarget insertion_on_orbit(double rp_m, double ra_m, double r_m, double 
 InsertionTarget orbit_target(double rp_m, double ra_m, double mu_m3_s2);
 
 /// The smallest and largest radius [m] of the ballistic flight from (r, v) over one two-body
-/// period in `gravity` (RK4 at `step_s`, each extreme refined by the parabola through its
-/// sample and the two beside it): the apsides a coast after cut-off flies through.
+/// period in `gravity` (Runge-Kutta-Nystrom at `step_s`, each extreme refined by the cubic
+/// Hermite interpolant of |r| over its step): the apsides a coast after cut-off flies through.
 std::pair<double, double> flown_apsides(const Vec3& r_m, const Vec3& v_m_s,
                                         const env::Gravity& gravity, double mu_m3_s2,
-                                        double step_s = 10.0);
+                                        double step_s = 5.0);
 
 /// Unit normal (along r x v) of the plane of inclination i and RAAN Omega:
 /// (sin i sin Omega, -sin i cos Omega, cos i).
