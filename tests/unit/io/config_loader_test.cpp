@@ -199,7 +199,7 @@ TEST(Overrides, BadPathsAndIndicesAreErrors) {
       {"a..b=1", "malformed key path 'a..b'"},
       {"=1", "malformed key path ''"},
       {"[0]=1", "the top level is a map"},
-      {"seq[x]=1", "integer index"},
+      {"seq[x]=1", "no element named 'x'"},  // a name: the elements are not named maps
       {"seq[1=1", "integer index"},
       {"seq[-1]=1", "integer index"},
       {"seq]=1", "unexpected ']'"},

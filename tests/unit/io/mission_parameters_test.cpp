@@ -102,3 +102,40 @@ TEST(MissionParameters, BadKeysAndCountsAreInputErrors) {
 
 }  // namespace
 }  // namespace simspace::io
+
+namespace simspace::io {
+namespace {
+
+TEST(MissionParameters, APhaseAddressedByNameIsThePhaseOfThatIndex) {
+  // phases[pitch_kick] is phases[1] of the SLV-3 mission: the same handle, the same phase.
+  const ConfigNode tree = short_slv3();
+  const std::string name = tree.at("phases").element(1).at("name").as_string();
+  const std::string by_name = "phases[" + name + "].guidance.pitch_kick.angle";
+  MissionParameters params(short_slv3(), {by_name}, "problem.yaml");
+  EXPECT_EQ(params.phase_of(0), 1);
+  const auto mission = params.apply(std::vector<double>{12.0 * k_deg});
+  expect_same_flight(fly(mission), fly(built_with(short_slv3(), "phases[1].guidance.pitch_kick.angle",
+                                                  12.0 * k_deg, "rad")));
+  // An override by name reaches the same node.
+  ConfigNode edited = short_slv3();
+  apply_override(edited, by_name + "=12 deg");
+  EXPECT_EQ(edited.at("phases").element(1).at("guidance").at("pitch_kick").at("angle").as_string(),
+            "12 deg");
+  EXPECT_EQ(canonical_path(edited, by_name, SourceLocation{}), "phases[1].guidance.pitch_kick.angle");
+}
+
+TEST(MissionParameters, AnUnknownElementNameListsTheNames) {
+  ConfigNode tree = short_slv3();
+  try {
+    apply_override(tree, "phases[no_such_phase].end.time=1 s");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("no element named 'no_such_phase'"), std::string::npos) << what;
+    EXPECT_NE(what.find(tree.at("phases").element(0).at("name").as_string()), std::string::npos)
+        << what;
+  }
+}
+
+}  // namespace
+}  // namespace simspace::io

@@ -131,11 +131,23 @@ ConfigNode load_tree(std::string_view text, const fs::path& file, IncludeChain& 
 
 // ---- Overrides ------------------------------------------------------------------------------
 
-/// One step of an override path: a map key, or a sequence index.
+/// One step of an override path: a map key, a sequence index, or the element of a sequence
+/// of maps whose `name` is `element_name` (`phases[stage2_burn]`).
 struct PathStep {
   std::string key;
   std::optional<std::size_t> index;
+  std::string element_name;
 };
+
+/// Whether `text` may name an element between brackets: letters, digits, '_' and '-', not
+/// starting with a digit or '-' (a malformed index).
+bool is_element_name(std::string_view text) {
+  if (text.empty() || (text[0] >= '0' && text[0] <= '9') || text[0] == '-') return false;
+  return std::all_of(text.begin(), text.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+           c == '_' || c == '-';
+  });
+}
 
 std::vector<PathStep> parse_path(std::string_view path, const SourceLocation& where) {
   const auto malformed = [&](const std::string& why) {
@@ -151,7 +163,7 @@ std::vector<PathStep> parse_path(std::string_view path, const SourceLocation& wh
                           ? "the top level is a map, so a path starts with a key"
                           : "empty key at position " + std::to_string(pos + 1));
     }
-    steps.push_back({std::string(path.substr(pos, end - pos)), std::nullopt});
+    steps.push_back({std::string(path.substr(pos, end - pos)), std::nullopt, ""});
     pos = end;
     while (pos < path.size() && path[pos] == '[') {
       const std::size_t close = path.find(']', pos);
@@ -159,10 +171,16 @@ std::vector<PathStep> parse_path(std::string_view path, const SourceLocation& wh
       const char* first = path.data() + pos + 1;
       const char* last = path.data() + (close == std::string_view::npos ? path.size() : close);
       const auto [ptr, ec] = std::from_chars(first, last, index);
-      if (close == std::string_view::npos || ec != std::errc{} || ptr != last) {
-        throw malformed("expected a non-negative integer index between '[' and ']'");
+      if (close != std::string_view::npos && is_element_name(std::string_view(first, last))) {
+        steps.push_back({"", std::nullopt, std::string(first, last)});
+        pos = close + 1;
+        continue;
       }
-      steps.push_back({"", index});
+      if (close == std::string_view::npos || ec != std::errc{} || ptr != last) {
+        throw malformed("expected a non-negative integer index or an element's name between "
+                        "'[' and ']'");
+      }
+      steps.push_back({"", index, ""});
       pos = close + 1;
     }
     if (pos == path.size()) {
@@ -176,8 +194,29 @@ std::vector<PathStep> parse_path(std::string_view path, const SourceLocation& wh
   }
 }
 
+/// The index of the element of sequence `node` whose `name` is `name`; InputError naming the
+/// names there are when none is.
+std::size_t element_named(ConfigNode& node, const std::string& name, const SourceLocation& here) {
+  if (!node.is_sequence()) {
+    throw InputError(here, "cannot look up '" + name + "' in a value that is not a sequence");
+  }
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const ConfigNode* e = node.element_mutable(i);
+    const ConfigNode* n = e != nullptr && e->is_map() ? e->find("name") : nullptr;
+    if (n == nullptr || !n->is_scalar()) continue;
+    if (n->as_string() == name) return i;
+    names.push_back(n->as_string());
+  }
+  throw InputError(here, fmt::format("no element named '{}' (the names are: {})", name,
+                                     names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "))));
+}
+
 /// Walks one step down from `node` for an override, creating a missing map key as a null.
 ConfigNode* step_into(ConfigNode& node, const PathStep& step, const SourceLocation& here) {
+  if (!step.element_name.empty()) {
+    return node.element_mutable(element_named(node, step.element_name, here));
+  }
   if (step.index) {
     if (!node.is_sequence()) {
       throw InputError(here, "cannot index into a value that is not a sequence");
@@ -318,7 +357,9 @@ ConfigNode& node_at_path(ConfigNode& root, std::string_view path, const SourceLo
   ConfigNode* node = &root;
   std::string key;
   for (const PathStep& step : steps) {
-    if (step.index) {
+    if (!step.element_name.empty()) {
+      key += fmt::format("[{}]", step.element_name);
+    } else if (step.index) {
       key += fmt::format("[{}]", *step.index);
     } else {
       if (!key.empty()) key.push_back('.');
@@ -327,6 +368,29 @@ ConfigNode& node_at_path(ConfigNode& root, std::string_view path, const SourceLo
     node = step_into(*node, step, SourceLocation{where.file, where.line, key});
   }
   return *node;
+}
+
+std::string canonical_path(ConfigNode& root, std::string_view path, const SourceLocation& where) {
+  const std::vector<PathStep> steps =
+      parse_path(path, SourceLocation{where.file, where.line, std::string(path)});
+  const SourceLocation here{where.file, where.line, std::string(path)};
+  ConfigNode* node = &root;  // null once the path leaves what the tree has
+  std::string key;
+  for (const PathStep& step : steps) {
+    if (step.key.empty()) {
+      const bool look_up = node != nullptr && !step.element_name.empty();
+      const std::size_t i = look_up ? element_named(*node, step.element_name, here)
+                                    : step.index.value_or(0);
+      key += look_up || step.index ? fmt::format("[{}]", i)
+                                   : fmt::format("[{}]", step.element_name);
+      node = node != nullptr && node->is_sequence() ? node->element_mutable(i) : nullptr;
+    } else {
+      if (!key.empty()) key.push_back('.');
+      key.append(step.key);
+      node = node != nullptr && node->is_map() ? node->find_mutable(step.key) : nullptr;
+    }
+  }
+  return key;
 }
 
 void apply_override(ConfigNode& root, std::string_view assignment) {

@@ -57,7 +57,8 @@ ConfigNode parse_config(std::string_view yaml_text, const std::filesystem::path&
 
 /// Applies one override "key.path=value" to `root`, e.g. "launch.azimuth=140 deg",
 /// "phases[1].end.time=12 s", "guidance={law: linear_tangent}". The path is keys separated by
-/// '.', each optionally followed by sequence indices "[i]"; the value is parsed as YAML and
+/// '.', each optionally followed by sequence indices "[i]" or element names "[name]" (the
+/// element of a sequence of maps whose `name` is that, e.g. "phases[coast].end.apogee"); the value is parsed as YAML and
 /// merged over what is there (a map value merges key by key). Missing keys are created;
 /// an index out of range, a key under a scalar or sequence, or a malformed path throws
 /// InputError at file "<command line>", key the path. New nodes carry that location too.
@@ -67,6 +68,11 @@ void apply_override(ConfigNode& root, std::string_view assignment);
 /// creating missing map keys as nulls located at `where`. Throws InputError (at `where`, key
 /// the path) for a malformed path, an index out of range or a key under a scalar or sequence.
 ConfigNode& node_at_path(ConfigNode& root, std::string_view path, const SourceLocation& where);
+
+/// `path` with every element named by `[name]` replaced by its index (`phases[coast].end` ->
+/// `phases[11].end`): the form whose indices say which phase a key belongs to. InputError (at
+/// `where`) for a name no element of its sequence has.
+std::string canonical_path(ConfigNode& root, std::string_view path, const SourceLocation& where);
 
 /// One column of a CSV table, converted to SI.
 struct CsvColumn {

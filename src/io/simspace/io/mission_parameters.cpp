@@ -38,7 +38,7 @@ MissionParameters::MissionParameters(ConfigNode tree, std::vector<std::string> k
     if (!h.node->is_scalar()) {
       throw InputError(where, "the mission's value at " + key + " is not a single number");
     }
-    h.phase = phase_of_key(key);
+    h.phase = phase_of_key(canonical_path(tree_, key, where));
     h.value = std::numeric_limits<double>::quiet_NaN();
     h.key = std::move(key);
     handles_.push_back(std::move(h));
