@@ -11,7 +11,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 packages=(
   cmake ninja-build g++ pkg-config
   libeigen3-dev libfmt-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libnlopt-cxx-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libpugixml-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libpugixml-dev libopenmpi-dev openmpi-bin
 )
 
 missing=()
