@@ -28,6 +28,10 @@ void register_export_command(CLI::App& app);
 /// optimisation did not converge or a staging problem has no solution.
 void register_optimize_command(CLI::App& app, int& exit_code);
 
+/// `simspace montecarlo CAMPAIGN -o DIR`: a Monte Carlo campaign of dispersed flights
+/// (docs/montecarlo.md). `exit_code` stays 0 when every sample was recorded.
+void register_montecarlo_command(CLI::App& app, int& exit_code);
+
 /// Whether the file read as `root` is a problem file (a top-level `staging:` or `mission:` key)
 /// rather than a mission file.
 bool is_problem(const io::ConfigNode& root);
