@@ -6,8 +6,9 @@
 /// Convention: the "n-sigma" ellipse holds the probability P_n that a 1-D normal variate lies
 /// within n standard deviations (P_1 = 0.682689, P_2 = 0.954500, P_3 = 0.997300). For two
 /// degrees of freedom the squared Mahalanobis distance d^2 = dx^T C^-1 dx is chi-square with
-/// CDF 1 - exp(-d^2 / 2), so the ellipse is d^2 <= k_n = -2 ln(1 - P_n) = 2.2789, 6.1801,
-/// 11.829. (The ellipses d = n, k = n^2, hold only 0.3935, 0.8647 and 0.9889.)
+/// CDF 1 - exp(-d^2 / 2), so the ellipse is d^2 <= k_n = -2 ln(1 - P_n) = 2.2957, 6.1801,
+/// 11.8292 (2.2789 is the quantile of P = 0.68 exactly). The ellipses d = n, k = n^2, would
+/// hold only 0.3935, 0.8647 and 0.9889.
 
 #include <array>
 #include <span>
