@@ -34,6 +34,16 @@ if(TARGET validation)
   add_dependencies(validation simspace)
 endif()
 
+# Monte Carlo across MPI ranks (when MPI was found): the same bytes on 1 process, 2 and 4 ranks.
+if(TARGET simspace AND SIMSPACE_MPIEXEC)
+  add_test(NAME MonteCarlo.MpiRanksGiveTheSameSamplesAndStatistics
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validation/montecarlo_mpi.sh
+                   $<TARGET_FILE:simspace> ${SIMSPACE_MPIEXEC}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/montecarlo/fast_campaign.yaml)
+  set_tests_properties(MonteCarlo.MpiRanksGiveTheSameSamplesAndStatistics PROPERTIES
+                       TIMEOUT 120 LABELS mpi)
+endif()
+
 # The layer order: includes follow DEPENDS and every link is used (on the sources), and the
 # check itself rejects a tree that breaks both rules (a fixture).
 add_test(NAME Layers.IncludesFollowTheLayerOrderAndLinksEqualIncludes
