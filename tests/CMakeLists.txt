@@ -35,7 +35,8 @@ if(TARGET validation)
 endif()
 
 # Monte Carlo across MPI ranks (when MPI was found): the same bytes on 1 process, 2 and 4 ranks.
-if(TARGET simspace AND SIMSPACE_MPIEXEC)
+# Not under the sanitizers: OpenMPI's own allocations at exit are reported as leaks.
+if(TARGET simspace AND SIMSPACE_MPIEXEC AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   add_test(NAME MonteCarlo.MpiRanksGiveTheSameSamplesAndStatistics
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validation/montecarlo_mpi.sh
                    $<TARGET_FILE:simspace> ${SIMSPACE_MPIEXEC}

@@ -3,7 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "campaign_testing.hpp"
 #include "simspace/core/error.hpp"
@@ -39,6 +41,16 @@ TEST(CampaignLoader, ReadsTheFastCampaign) {
   EXPECT_TRUE(c.outputs[0].limit.has_value());
   EXPECT_EQ(c.nominal_status, "ok");
   EXPECT_GT(c.nominal_outputs[0], 250e3);  // perigee [m]
+}
+
+TEST(CampaignLoader, TheExampleCampaignLoadsWithItsImpactsAndZoneMargin) {
+  const Campaign c = load_campaign(std::filesystem::path(SIMSPACE_SOURCE_DIR) /
+                                   "examples/montecarlo/slv3_campaign.yaml");
+  EXPECT_EQ(c.dispersions.size(), 17u);
+  // The spent stages and the heat shield come down (range_safety.impacts of the mission).
+  EXPECT_EQ(c.impact_parts.size(), 4u);
+  EXPECT_EQ(c.derived_names, std::vector<std::string>{"range_safety.stage1_box.margin"});
+  EXPECT_EQ(c.nominal_status, "ok");
 }
 
 TEST(CampaignLoader, CommandLineOverridesSamplesAndSeed) {

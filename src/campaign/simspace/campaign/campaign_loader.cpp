@@ -98,6 +98,10 @@ Dispersion read_dispersion(const ConfigNode& entry, const ConfigNode& tree) {
   d.where = entry.where();
   const ConfigNode& key = entry.at("key", "a mission key path");
   d.key = key.as_string();
+  if (d.key.rfind("range_safety", 0) == 0) {
+    throw InputError(key.where(), "the range_safety section is read once for the whole "
+                                  "campaign: its keys cannot be dispersed");
+  }
   d.name = entry.get_or("name", d.key);
   const ConfigNode* spec = nullptr;
   std::string_view kind;
@@ -247,12 +251,8 @@ std::vector<std::string> landing_parts(const Campaign& c) {
   sim::RunOptions options;
   options.keep_checkpoints = true;
   const sim::RunResult run = sim::run_mission(sim::FlightModel(build.mission), options);
-  safety::RangeSafetyConfig pass;
-  pass.enabled = true;
-  pass.iip_vacuum = false;
-  pass.footprint = false;
-  pass.debris = c.range_safety.debris;
   std::vector<std::string> parts;
+  const safety::RangeSafetyConfig pass = impacts_only(c.range_safety);
   for (const safety::PartImpact& p : safety::analyse_run(*build.mission, run, pass).impacts) {
     if (p.impact.exists) parts.push_back(p.part);
   }

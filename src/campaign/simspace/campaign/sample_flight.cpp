@@ -44,6 +44,18 @@ bool violates(const Output& o, double value_si) {
   return o.limit->at_most ? value_si > o.limit->value_si : value_si < o.limit->value_si;
 }
 
+
+/// The mission tree the samples are built from: the campaign's, without its `range_safety:`
+/// section, which the campaign read once (Campaign::range_safety) and a sample's build would
+/// only read again (its zones, its population file: half the cost of a whole rebuild).
+io::ConfigNode flight_tree(const Campaign& campaign) {
+  io::ConfigNode tree = campaign.mission_tree;
+  tree.erase("range_safety");
+  return tree;
+}
+
+}  // namespace
+
 safety::RangeSafetyConfig impacts_only(const safety::RangeSafetyConfig& mission) {
   safety::RangeSafetyConfig c;
   c.enabled = true;
@@ -55,8 +67,6 @@ safety::RangeSafetyConfig impacts_only(const safety::RangeSafetyConfig& mission)
   return c;
 }
 
-}  // namespace
-
 std::vector<std::string> dispersion_keys(const Campaign& campaign) {
   std::vector<std::string> keys;
   for (const Dispersion& d : campaign.dispersions) keys.push_back(d.key);
@@ -65,7 +75,7 @@ std::vector<std::string> dispersion_keys(const Campaign& campaign) {
 
 SampleFlight::SampleFlight(const Campaign& campaign)
     : campaign_(campaign),
-      parameters_(campaign.mission_tree, dispersion_keys(campaign), campaign.file.string(),
+      parameters_(flight_tree(campaign), dispersion_keys(campaign), campaign.file.string(),
                   campaign.shared),
       impact_pass_(impacts_only(campaign.range_safety)),
       value_pass_(io::config_for_values(campaign.range_safety, campaign.derived_names)),

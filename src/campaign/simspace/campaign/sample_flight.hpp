@@ -45,6 +45,10 @@ class SampleFlight {
 /// without flying it.
 std::vector<double> sample_inputs(const Campaign& campaign, std::uint64_t index);
 
+/// The range-safety pass that flies only the jettisoned parts to the ground (no IIP trace,
+/// footprints, zones or files), with the mission's debris data.
+safety::RangeSafetyConfig impacts_only(const safety::RangeSafetyConfig& mission);
+
 /// The keys of the campaign's dispersions, in order.
 std::vector<std::string> dispersion_keys(const Campaign& campaign);
 
