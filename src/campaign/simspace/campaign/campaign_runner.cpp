@@ -21,6 +21,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 /// How long the gathering thread waits for a row before it looks for other ranks' messages.
 constexpr auto k_poll = std::chrono::milliseconds(2);
+/// How long a rank other than 0 gathers rows before it sends them. A message per row (one a
+/// millisecond) kept OpenMPI's shared-memory transport busy: both ranks spent as much CPU
+/// time again as the flights (measured, docs/performance.md); ten batches a second cost
+/// nothing.
+constexpr auto k_batch = std::chrono::milliseconds(100);
 
 /// Rows finished by the flying threads, taken by the thread that writes or sends them.
 class RowQueue {
@@ -102,15 +107,22 @@ struct Gathering {
   ProgressDisplay& progress;
   CampaignRun& run;
 
-  void add_row(const std::string& line) {
-    writer.write(line);
-    const std::string_view text(line.data(), line.size() - 1);  // without the newline
+  void add_row(std::string_view line) {
+    const std::string_view text = line.substr(0, line.size() - 1);  // without the newline
     std::optional<SampleRecord> r =
         parse_csv_line(text, campaign.dispersions.size(), campaign.outputs.size());
-    if (!r) throw std::runtime_error("a rank sent a row that does not parse: " + line);
+    if (!r) throw std::runtime_error("a rank sent a row that does not parse: " + std::string(line));
+    writer.write(std::string(line));
     run.rows.emplace(r->index, std::move(*r));
     ++run.flown;
     progress.advance();
+  }
+  /// Rows one after the other, each with its newline.
+  void add_rows(std::string_view rows) {
+    for (std::size_t end = rows.find('\n'); end != std::string_view::npos; end = rows.find('\n')) {
+      add_row(rows.substr(0, end + 1));
+      rows.remove_prefix(end + 1);
+    }
   }
 };
 
@@ -193,8 +205,17 @@ CampaignRun run_campaign(const Campaign& c, const RunnerOptions& o, const Cluste
   const auto start = Clock::now();
   RankAccount mine{cluster.rank(), Cluster::host(), threads, share.size(), 0.0};
   if (!cluster.root()) {
-    fly_on_threads(c, share, threads,
-                   [&](const std::string& row) { cluster.send_to_root(MessageTag::row, row); }, [] {});
+    std::string batch;
+    auto sent = Clock::now();
+    const auto send = [&](bool now) {
+      if (batch.empty() || (!now && Clock::now() - sent < k_batch)) return;
+      cluster.send_to_root(MessageTag::rows, batch);
+      batch.clear();
+      sent = Clock::now();
+    };
+    fly_on_threads(c, share, threads, [&](const std::string& row) { batch += row; },
+                   [&] { send(false); });
+    send(true);
     mine.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
     cluster.send_to_root(MessageTag::done, account_json(mine).dump());
     run.ranks.push_back(mine);
@@ -208,7 +229,7 @@ CampaignRun run_campaign(const Campaign& c, const RunnerOptions& o, const Cluste
     MessageTag tag{};
     std::string text;
     while (cluster.receive(tag, text)) {
-      if (tag == MessageTag::row) gather.add_row(text);
+      if (tag == MessageTag::rows) gather.add_rows(text);
       if (tag == MessageTag::done) others.push_back(account_of(nlohmann::json::parse(text)));
     }
   };

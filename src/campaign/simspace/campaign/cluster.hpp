@@ -1,7 +1,7 @@
 #pragma once
 /// The processes of a campaign: one (no MPI, or a program not started by mpirun) or the ranks
 /// of MPI_COMM_WORLD. Rank 0 reads and writes the files; the others fly their share of the
-/// samples and send each finished row to it as text. Only the thread that made the Cluster
+/// samples and send their finished rows to it as text, a batch at a time. Only the thread that made the Cluster
 /// calls it (MPI_THREAD_FUNNELED): the flying threads hand their rows to it.
 
 #include <cstdint>
@@ -12,7 +12,7 @@ namespace simspace::campaign {
 
 /// What a message between ranks carries.
 enum class MessageTag : int {
-  row = 1,   ///< a samples.csv row
+  rows = 1,  ///< samples.csv rows, each with its newline
   done = 2,  ///< a rank's account (JSON) after its last row
 };
 
