@@ -28,6 +28,5 @@ outputs:
   - {name: perigee, column: perigee_altitude, at_least: 250 km}
   - {name: apogee, column: apogee_altitude}
   - {name: inclination, column: orbit_i}
-  - {name: max_qbar, column: qbar, path: max}
 ellipses:
   - {name: orbit, x: perigee, y: apogee}
