@@ -57,14 +57,9 @@ io::ConfigNode flight_tree(const Campaign& campaign) {
 }  // namespace
 
 safety::RangeSafetyConfig impacts_only(const safety::RangeSafetyConfig& mission) {
-  safety::RangeSafetyConfig c;
-  c.enabled = true;
-  c.iip_vacuum = false;
-  c.impacts = true;
-  c.footprint = false;
-  c.ground_track = false;
-  c.debris = mission.debris;
-  return c;
+  return {.enabled = true, .iip_vacuum = false, .iip_drag = false, .impacts = true,
+          .footprint = false, .ground_track = false, .debris = mission.debris, .zones = {},
+          .population = std::nullopt, .failure = std::nullopt};
 }
 
 std::vector<std::string> dispersion_keys(const Campaign& campaign) {
