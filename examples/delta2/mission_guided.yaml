@@ -5,7 +5,8 @@ description: >
   orbit, cut off by the guidance where it finds best; the stage coasts along its
   velocity to apogee and the second burn, guided too, circularises at 600 km in the plane of
   inclination 35 deg. No burn time or steering constant is tuned: the guidance computes them
-  from the state at every 1 s cycle.
+  from the state at every 1 s cycle. The fairing is dropped inside the core's last phase when
+  the heat flux falls below 1135 W/m^2.
 include: [vehicle.yaml]
 
 environment:
@@ -82,6 +83,10 @@ phases:
 
   - name: core_alone
     jettison: [gem_air_1, gem_air_2, gem_air_3]
+    # The fairing goes when the free-molecular heat flux rho v^3 / 2 falls below the usual
+    # limit, without splitting the phase (~120 km).
+    events:
+      - {when: {heat_flux: {value: 1135 W/m^2, direction: falling}}, jettison: [fairing]}
     aerodynamics: core_only
     guidance: {pitch_rate: {rate: -0.35 deg/s}}
     end: {burnout: rs27a}                 # main-engine cut-off at depletion
@@ -91,10 +96,8 @@ phases:
     guidance: {hold_attitude: phase_start}
     end: {time_in_phase: 8 s}
 
-  # The fairing goes with second-stage ignition (above 110 km, a few Pa).
   - name: stage2_burn1
     ignite: [aj10]
-    jettison: [fairing]
     guidance:
       explicit:
         # apsides: flown aims the osculating orbit at cut-off so that the coast, in the J2

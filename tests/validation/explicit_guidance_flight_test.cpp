@@ -87,6 +87,22 @@ TEST(ExplicitGuidanceFlight, Delta2ReachesItsOrbitInThreeAndSixDof) {
   }
 }
 
+TEST(ExplicitGuidanceFlight, TheFairingGoesWhereTheHeatFluxFallsThroughItsLimit) {
+  // mission_guided.yaml drops the fairing inside the core's last phase by an in-phase event
+  // on rho v^3 / 2 = 1135 W/m^2 (falling); still air: the air speed is the relative speed.
+  const sim::RunResult r = fly("mission_guided.yaml", {"simulation.dof=3"});
+  const auto e = std::find_if(r.events.begin(), r.events.end(), [](const sim::EventRecord& ev) {
+    return ev.kind == sim::EventKind::phase_event;
+  });
+  ASSERT_NE(e, r.events.end()) << r.message;
+  EXPECT_EQ(e->phase, "core_alone");
+  const double rho = e->sample.at(sim::column_index("density"));
+  const double v = e->sample.at(sim::column_index("v_relative"));
+  constexpr double k_located = 1e-6;  // the event time tolerance 1e-6 s, at ~-0.5 %/s
+  EXPECT_NEAR(0.5 * rho * v * v * v, 1135.0, k_located * 1135.0);
+  EXPECT_GT(e->sample.at(sim::column_index("altitude")), 100.0e3);
+}
+
 TEST(ExplicitGuidanceFlight, TheCutOffMeetsTheOsculatingTarget) {
   // With the osculating apsides aimed at (no coast correction), the state at the first
   // cut-off is on the 185 x 600 km transfer orbit to the guidance's precision.

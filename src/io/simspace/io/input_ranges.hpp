@@ -181,6 +181,8 @@ inline constexpr Range k_guidance_tolerance =
 inline constexpr Range k_semi_major_axis = magnitude("a semi-major axis", Dim::length, 1.0e12);
 inline constexpr Range k_specific_energy =
     magnitude("a specific energy", Dim::speed.pow(2), 1.0e12);
+inline constexpr Range k_heat_flux =
+    non_negative("a heat flux", Dim::power / Dim::area, 1.0e9);
 inline constexpr Range k_eccentricity = closed("an eccentricity", Dim::dimensionless, 0.0, 1.0e3);
 inline constexpr Range k_min_speed = positive("a least speed", Dim::speed, 1.0e3);
 /// A commanded pitch or Euler rate: one turn a second is far beyond any launcher.

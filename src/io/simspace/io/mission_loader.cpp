@@ -203,7 +203,7 @@ struct EndKey {
   const Range* range;
 };
 
-constexpr std::array<EndKey, 14> k_crossings{{
+constexpr std::array<EndKey, 15> k_crossings{{
     {"time", sim::EndCondition::Kind::mission_time, &ranges::k_end_time},
     {"time_in_phase", sim::EndCondition::Kind::phase_time, &ranges::k_end_time},
     {"altitude", sim::EndCondition::Kind::altitude, &ranges::k_altitude},
@@ -218,6 +218,7 @@ constexpr std::array<EndKey, 14> k_crossings{{
     {"specific_energy", sim::EndCondition::Kind::specific_energy, &ranges::k_specific_energy},
     {"eccentricity", sim::EndCondition::Kind::eccentricity, &ranges::k_eccentricity},
     {"inclination", sim::EndCondition::Kind::inclination, &ranges::k_inclination},
+    {"heat_flux", sim::EndCondition::Kind::heat_flux, &ranges::k_heat_flux},
 }};
 
 std::vector<sim::EndCondition> read_end(const ConfigNode& node, const vehicle::Vehicle& veh) {
@@ -261,12 +262,15 @@ std::vector<sim::EndCondition> read_end(const ConfigNode& node, const vehicle::V
                            "'; expected one of: time, time_in_phase, altitude, inertial_speed, "
                            "relative_speed, mach, dynamic_pressure, flight_path_angle, apogee_altitude, "
                            "perigee_altitude, semi_major_axis, specific_energy, eccentricity, "
-                           "inclination, burnout, apogee, guidance, variable");
+                           "inclination, heat_flux, burnout, apogee, guidance, variable");
     }
     out.push_back(std::move(c));
   }
   return out;
 }
+
+/// The `events:` of a phase: each {when: {<one end condition>}, jettison, cut_off, ignite}.
+std::vector<sim::PhaseEvent> read_phase_events(const ConfigNode& list, const vehicle::Vehicle& veh);
 
 /// Checks every name of the list `key` with `known` (which throws InputError keyed only by the
 /// name) and reports a failure at that entry.
@@ -362,12 +366,49 @@ sim::PhaseConfig read_phase(const ConfigNode& node, const PhaseContext& ctx, boo
   if (const ConfigNode* end = node.find("end")) {
     phase.end = read_end(*end, veh);
   }
+  if (const ConfigNode* events = node.find("events")) {
+    phase.events = read_phase_events(*events, veh);
+  }
   if (phase.end.empty() && !last) {
     const ConfigNode* end = node.find("end");
     fail_at(end != nullptr ? *end : node,
             "every phase but the last needs an end condition (end: {time_in_phase: 10 s} ...)");
   }
   return phase;
+}
+
+std::vector<sim::PhaseEvent> read_phase_events(const ConfigNode& list, const vehicle::Vehicle& veh) {
+  if (!list.is_sequence()) {
+    fail_at(list, "expected a list of events, e.g. [{when: {heat_flux: {value: 1135 W/m^2, "
+                  "direction: falling}}, jettison: [fairing]}]");
+  }
+  std::vector<sim::PhaseEvent> out;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const ConfigNode& e = list.element(k);
+    const ConfigNode& when = e.at("when", "the condition {<end condition>: value}");
+    std::vector<sim::EndCondition> c = read_end(when, veh);
+    if (c.size() != 1) fail_at(when, "an event has exactly one condition");
+    using K = sim::EndCondition::Kind;
+    if (c[0].kind == K::burnout || c[0].kind == K::guidance_cutoff) {
+      fail_at(when, "a burnout or a guidance cut-off cannot trigger an in-phase event: end the "
+                    "phase on it, and give the next phase the actions");
+    }
+    sim::PhaseEvent ev;
+    ev.when = std::move(c[0]);
+    ev.when.label = "event." + ev.when.label.substr(std::string_view("end.").size());
+    const auto motor = [&](const std::string& name) { (void)veh.motor_index(name); };
+    if (e.has("jettison")) {
+      ev.jettison = read_checked_names(e, "jettison",
+                                       [&](const std::string& name) { (void)veh.part(name); });
+    }
+    if (e.has("cut_off")) ev.cut_off = read_checked_names(e, "cut_off", motor);
+    if (e.has("ignite")) ev.ignite = read_checked_names(e, "ignite", motor);
+    if (ev.jettison.empty() && ev.cut_off.empty() && ev.ignite.empty()) {
+      fail_at(e, "an event does something: give jettison, cut_off or ignite");
+    }
+    out.push_back(std::move(ev));
+  }
+  return out;
 }
 
 /// Checks what only the assembled mission knows: variable names of `end.variable`.

@@ -107,29 +107,49 @@ std::vector<IipSample> drag_iip_trace(const ImpactPredictor& predictor,
   return out;
 }
 
+/// A part separated at (t, x) in phase `p`, flown to its impact.
+PartImpact fly_part(const ImpactPredictor& predictor, const sim::MissionConfig& mission,
+                    const RangeSafetyConfig& config, const std::string& name, std::size_t p,
+                    double t_s, const VecX& x) {
+  const int propellant_offset = 6 + (mission.simulation.dof == sim::Dof::six ? 7 : 0);
+  PartImpact part;
+  part.part = name;
+  part.phase = mission.phases.at(p).name;
+  part.debris = config.debris_of(name);
+  part.reference_area_m2 = part_area_m2(mission, part.debris, p);
+  part.mass_kg = part_mass_kg(mission, mission.vehicle->part(name), x, propellant_offset);
+  part.separation_time_s = t_s;
+  part.separation = {t_s, x.segment<3>(0), x.segment<3>(3)};
+  const DebrisDrag drag(part.debris, part.reference_area_m2);
+  part.impact = predictor.fly(part.separation, part.mass_kg, &drag, &part.track);
+  if (config.footprint) part.footprint = part_footprint(predictor, part);
+  return part;
+}
+
 std::vector<PartImpact> fly_jettisoned_parts(const ImpactPredictor& predictor,
                                              const sim::MissionConfig& mission,
                                              const sim::RunResult& result,
                                              const RangeSafetyConfig& config) {
-  const int propellant_offset = 6 + (mission.simulation.dof == sim::Dof::six ? 7 : 0);
   std::vector<PartImpact> out;
   for (const sim::PhaseCheckpoint& cp : result.checkpoints) {
-    const sim::PhaseConfig& phase = mission.phases.at(cp.phase);
-    for (const std::string& name : phase.jettison) {
-      PartImpact p;
-      p.part = name;
-      p.phase = phase.name;
-      p.debris = config.debris_of(name);
-      p.reference_area_m2 = part_area_m2(mission, p.debris, cp.phase);
-      p.mass_kg = part_mass_kg(mission, mission.vehicle->part(name), cp.x, propellant_offset);
-      p.separation_time_s = cp.t_s;
-      p.separation = {cp.t_s, cp.x.segment<3>(0), cp.x.segment<3>(3)};
-      const DebrisDrag drag(p.debris, p.reference_area_m2);
-      p.impact = predictor.fly(p.separation, p.mass_kg, &drag, &p.track);
-      if (config.footprint) p.footprint = part_footprint(predictor, p);
-      out.push_back(std::move(p));
+    for (const std::string& name : mission.phases.at(cp.phase).jettison) {
+      out.push_back(fly_part(predictor, mission, config, name, cp.phase, cp.t_s, cp.x));
     }
   }
+  // Parts dropped by in-phase events (a fairing on a heat-flux limit), from the event's state.
+  for (const sim::EventRecord& e : result.events) {
+    if (e.kind != sim::EventKind::phase_event || e.state.size() == 0) continue;
+    const auto it = std::find_if(mission.phases.begin(), mission.phases.end(),
+                                 [&](const sim::PhaseConfig& ph) { return ph.name == e.phase; });
+    if (it == mission.phases.end()) continue;
+    const auto p = static_cast<std::size_t>(it - mission.phases.begin());
+    for (const std::string& name : it->events.at(static_cast<std::size_t>(e.event)).jettison) {
+      out.push_back(fly_part(predictor, mission, config, name, p, e.t_s, e.state));
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const PartImpact& a, const PartImpact& b) {
+    return a.separation_time_s < b.separation_time_s;
+  });
   return out;
 }
 

@@ -88,6 +88,7 @@ struct EndCondition {
     eccentricity,       ///< e crosses value
     inclination,        ///< i crosses value [rad]
     guidance_cutoff,    ///< the phase's explicit guidance cuts its engines off (target reached)
+    heat_flux,          ///< free-molecular heat flux rho |v_air|^3 / 2 crosses value [W/m^2]
   };
   Kind kind = Kind::phase_time;
   double value = 0.0;
@@ -95,6 +96,17 @@ struct EndCondition {
   std::string motor;                                  ///< for burnout
   std::string variable;  ///< for Kind::variable: a scalar flight variable name
   std::string label;     ///< how reports name it, e.g. "end.altitude"
+};
+
+/// Something that happens inside a phase, once, when its condition is met (a fairing dropped
+/// when the heat flux falls below a limit, an engine lit at an altitude), without ending the
+/// phase. Its condition is any end condition but a guidance cut-off; its actions are those of
+/// a phase start, applied in the same order (jettison, cut off, ignite).
+struct PhaseEvent {
+  EndCondition when;
+  std::vector<std::string> jettison;
+  std::vector<std::string> cut_off;
+  std::vector<std::string> ignite;
 };
 
 /// One phase and its bucket: the data that only this phase needs.
@@ -114,6 +126,7 @@ struct PhaseConfig {
   std::shared_ptr<const vehicle::AeroModel> aero;
   IntegratorConfig integrator;
   std::vector<EndCondition> end;  ///< at least one unless the phase is the last one
+  std::vector<PhaseEvent> events;  ///< in-phase events (each fires at most once)
   bool jet_damping = true;        ///< 6-DOF: jet-damping force and moment (eq. 26)
 };
 

@@ -117,6 +117,14 @@ Witness crossing_witness(FlightSystem& system, const PhaseConfig& phase,
         const double n = ned.norm();
         return (n > 0 ? std::asin(std::clamp(-ned.z() / n, -1.0, 1.0)) : 0.0) - value;
       });
+    case K::heat_flux: {  // rho |v_air|^3 / 2
+      auto rho = variable_at(system, system.model().vars().density);
+      auto speed = variable_at(system, system.model().vars().airspeed);
+      return [rho, speed, value](double t, const VecX& x) {
+        const double v = speed(t, x);
+        return 0.5 * rho(t, x) * v * v * v - value;
+      };
+    }
     case K::apogee:  // the radial speed r.v / |r| falls through zero
       return [l](double, const VecX& x) {
         return x.segment<3>(l.r).dot(x.segment<3>(l.v)) / x.segment<3>(l.r).norm();
@@ -134,6 +142,44 @@ std::string phase_key(const PhaseConfig& phase, const char* what) {
   return "phases." + phase.name + "." + what;
 }
 
+namespace {
+
+/// Adds one condition (a time, a burnout or a crossing) with its tag to `out`.
+void add_condition(FlightSystem& system, const PhaseConfig& phase, const DiscreteState& ds,
+                   const EndCondition& c, const EventTag& tag, PhaseEvents& out) {
+  using K = EndCondition::Kind;
+  const FlightModel& model = system.model();
+  const vehicle::Vehicle& veh = *model.mission().vehicle;
+  if (c.kind == K::mission_time || c.kind == K::phase_time) {
+    const double origin_s = c.kind == K::phase_time ? ds.phase_start_s() : 0.0;
+    out.scheduled.push_back({origin_s + c.value, tag});
+  } else if (c.kind == K::burnout) {
+    const std::size_t i = veh.motor_index(c.motor);
+    if (!ds.burning(veh, i)) {
+      throw InputError(phase_key(phase, "end.burnout"),
+                       "motor '" + c.motor + "' is not burning in this phase");
+    }
+    add_burnout(model, ds, i, tag, out);  // a phase end (in-phase events refuse burnouts)
+  } else if (c.kind != K::guidance_cutoff) {
+    const ode::Direction dir = c.kind == K::apogee ? ode::Direction::falling : c.direction;
+    out.events.push_back({tag.name, crossing_witness(system, phase, c), dir});
+    out.tags.push_back(tag);
+  }
+}
+
+}  // namespace
+
+void add_in_phase_events(FlightSystem& system, const PhaseConfig& phase, const DiscreteState& ds,
+                         const std::vector<char>& fired, PhaseEvents& out) {
+  for (std::size_t k = 0; k < phase.events.size(); ++k) {
+    if (fired.at(k) != 0) continue;
+    const EndCondition& c = phase.events[k].when;
+    EventTag tag{EventKind::phase_event, false, c.label.empty() ? "event" : c.label, -1};
+    tag.event = static_cast<int>(k);
+    add_condition(system, phase, ds, c, tag, out);
+  }
+}
+
 PhaseEvents make_phase_events(FlightSystem& system, const PhaseConfig& phase,
                               const DiscreteState& ds) {
   using K = EndCondition::Kind;
@@ -141,26 +187,11 @@ PhaseEvents make_phase_events(FlightSystem& system, const PhaseConfig& phase,
   const vehicle::Vehicle& veh = *model.mission().vehicle;
   PhaseEvents out;
   std::vector<char> burnout_is_phase_end(veh.motor_count(), 0);
+  // A guidance cut-off is scheduled by the phase runner from its guidance's solution.
   for (const EndCondition& c : phase.end) {
     const EventTag tag{EventKind::end_condition, true, c.label.empty() ? "end" : c.label, -1};
-    if (c.kind == K::mission_time || c.kind == K::phase_time) {
-      const double origin_s = c.kind == K::phase_time ? ds.phase_start_s() : 0.0;
-      out.scheduled.push_back({origin_s + c.value, tag});
-    } else if (c.kind == K::burnout) {
-      const std::size_t i = veh.motor_index(c.motor);
-      if (!ds.burning(veh, i)) {
-        throw InputError(phase_key(phase, "end.burnout"),
-                         "motor '" + c.motor + "' is not burning in this phase");
-      }
-      burnout_is_phase_end[i] = 1;
-      add_burnout(model, ds, i, tag, out);
-    } else if (c.kind == K::guidance_cutoff) {
-      continue;  // scheduled by the phase runner from its guidance's solution
-    } else {
-      const ode::Direction dir = c.kind == K::apogee ? ode::Direction::falling : c.direction;
-      out.events.push_back({tag.name, crossing_witness(system, phase, c), dir});
-      out.tags.push_back(tag);
-    }
+    if (c.kind == K::burnout) burnout_is_phase_end[veh.motor_index(c.motor)] = 1;
+    add_condition(system, phase, ds, c, tag, out);
   }
   // Every other burning motor's burnout is located too: it is a discontinuity of the
   // right-hand side, and the integration restarts there.

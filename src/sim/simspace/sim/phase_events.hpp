@@ -20,6 +20,7 @@ struct EventTag {
   bool ends_phase = false;  ///< an end condition of the phase (a burnout may be one)
   std::string name;         ///< as reported, e.g. "end.altitude", "burnout(stage1_motor)"
   int motor = -1;           ///< the motor that burns out, if any
+  int event = -1;           ///< the in-phase event (PhaseConfig::events index), if any
 };
 
 /// A known-in-advance instant: the integration stops exactly there.
@@ -41,6 +42,11 @@ struct PhaseEvents {
 /// that is not a scalar.
 PhaseEvents make_phase_events(FlightSystem& system, const PhaseConfig& phase,
                               const DiscreteState& ds);
+
+/// Adds the conditions of `phase`'s in-phase events not yet fired (`fired[k]` != 0 for event
+/// k) to `out`, tagged EventKind::phase_event with their index.
+void add_in_phase_events(FlightSystem& system, const PhaseConfig& phase, const DiscreteState& ds,
+                         const std::vector<char>& fired, PhaseEvents& out);
 
 /// "phases.<name>.<what>", the key of an error about a phase.
 std::string phase_key(const PhaseConfig& phase, const char* what);

@@ -12,9 +12,30 @@
 
 namespace simspace::sim {
 
+namespace {
+
+/// Jettison, cut off, ignite (paper §2.6), in that order; errors keyed by `phase` and `where`
+/// ("ignite", "events[0].ignite").
+void apply_actions(const vehicle::Vehicle& veh, const PhaseConfig& phase,
+                   const std::vector<std::string>& jettison,
+                   const std::vector<std::string>& cut_off, const std::vector<std::string>& ignite,
+                   const std::string& where, double t, DiscreteState& ds);
+
+}  // namespace
+
 void apply_transitions(const vehicle::Vehicle& veh, const PhaseConfig& phase, double t,
                        DiscreteState& ds) {
-  for (const std::string& name : phase.jettison) {
+  apply_actions(veh, phase, phase.jettison, phase.cut_off, phase.ignite, "", t, ds);
+}
+
+namespace {
+
+void apply_actions(const vehicle::Vehicle& veh, const PhaseConfig& phase,
+                   const std::vector<std::string>& jettison,
+                   const std::vector<std::string>& cut_off, const std::vector<std::string>& ignite,
+                   const std::string& where, double t, DiscreteState& ds) {
+  const std::string ignite_key = where + "ignite";
+  for (const std::string& name : jettison) {
     const vehicle::Vehicle::Part part = veh.part(name);
     if (part.kind == vehicle::Vehicle::Part::Kind::stage) {
       ds.jettison_stage(part.index);
@@ -29,27 +50,25 @@ void apply_transitions(const vehicle::Vehicle& veh, const PhaseConfig& phase, do
       ds.shut_down(i);
     }
   }
-  for (const std::string& name : phase.cut_off) ds.shut_down(veh.motor_index(name));
-  for (const std::string& name : phase.ignite) {
+  for (const std::string& name : cut_off) ds.shut_down(veh.motor_index(name));
+  for (const std::string& name : ignite) {
     const std::size_t i = veh.motor_index(name);
     if (!ds.attached().stage(veh.motor_stage(i))) {
-      throw InputError(phase_key(phase, "ignite"),
+      throw InputError(phase_key(phase, ignite_key.c_str()),
                        "motor '" + name + "' belongs to a stage already jettisoned");
     }
     if (!ds.attached().stage(veh.motor_tank(i))) {
-      throw InputError(phase_key(phase, "ignite"),
+      throw InputError(phase_key(phase, ignite_key.c_str()),
                        "motor '" + name + "' is fed from the tank of stage '" +
                            veh.stage(veh.motor_tank(i)).name + "', already jettisoned");
     }
     if (veh.motor(i).is_solid() && !std::isnan(ds.ignition_time_s(i))) {
-      throw InputError(phase_key(phase, "ignite"),
+      throw InputError(phase_key(phase, ignite_key.c_str()),
                        "motor '" + name + "' is a solid motor already ignited: it cannot be relit");
     }
     ds.ignite(i, t);
   }
 }
-
-namespace {
 
 /// Whether t is a time of the output grid k * interval (within rounding).
 bool on_output_grid(double t, double interval) {
@@ -92,8 +111,19 @@ void PhaseRunner::record(double t, const VecX& x, bool grid) {
 void PhaseRunner::record_event(PhaseOutcome& out, const PhaseConfig& phase, const EventTag& tag,
                                double t, const VecX& x) {
   record(t, x);
-  out.events.push_back(
-      {phase.name, tag.name, tag.kind, tag.ends_phase, tag.motor, t, trajectory_.rows.back()});
+  EventRecord e;
+  e.phase = phase.name;
+  e.name = tag.name;
+  e.kind = tag.kind;
+  e.ends_phase = tag.ends_phase;
+  e.motor = tag.motor;
+  e.t_s = t;
+  e.sample = trajectory_.rows.back();
+  if (tag.kind == EventKind::phase_event) {
+    e.event = tag.event;
+    e.state = x;
+  }
+  out.events.push_back(std::move(e));
 }
 
 void PhaseRunner::stop(PhaseOutcome& out, StopReason reason, std::string message, double t,
@@ -125,8 +155,9 @@ PhaseOutcome PhaseRunner::fly(std::size_t p, double& t, VecX& x, const Mat3* sta
   const Mat3 attitude = start_attitude != nullptr ? *start_attitude : derived;
   ds_.begin_phase(p, t, attitude);
   apply_transitions(*m.vehicle, phase, t, ds_);
-  const PhaseComputation computation(model_, phase, ds_);
-  system_.set_phase(&computation, t);
+  computation_ = std::make_unique<PhaseComputation>(model_, phase, ds_);
+  system_.set_phase(computation_.get(), t);
+  fired_.assign(phase.events.size(), 0);
   if (phase.end.empty() && !last_phase_) {
     throw InputError(phase_key(phase, "end"), "a phase other than the last needs an end condition");
   }
@@ -140,6 +171,7 @@ PhaseOutcome PhaseRunner::fly(std::size_t p, double& t, VecX& x, const Mat3* sta
       guidance_->update(system_, ds_, t, x);
     }
     record(t, x);  // the phase's first row, after its transitions
+    fire_events_already_met(phase, t, x, out);
     if (ends_are_past(phase, t)) {
       stop(out, StopReason::end_unreachable,
            fmt::format("phase '{}' starts at t = {:.6f} s, after every end time it has "
@@ -156,6 +188,7 @@ PhaseOutcome PhaseRunner::fly(std::size_t p, double& t, VecX& x, const Mat3* sta
     out.message = fmt::format("phase '{}': {}", phase.name, e.what());
   }
   system_.set_phase(nullptr, t);  // the computation ends with this call
+  computation_.reset();
   guidance_.reset();
   return out;
 }
@@ -165,6 +198,7 @@ bool PhaseRunner::integrate_to_next_event(const PhaseConfig& phase, ode::Stepper
   const SimulationConfig& sim = model_.mission().simulation;
   shut_down_empty_tanks(x);
   PhaseEvents ev = make_phase_events(system_, phase, ds_);
+  add_in_phase_events(system_, phase, ds_, fired_, ev);
   add_guidance_instants(phase, ev);
   double t_stop = sim.max_time_s;
   for (const ScheduledEvent& s : ev.scheduled) {
@@ -245,6 +279,38 @@ void PhaseRunner::add_guidance_instants(const PhaseConfig& phase, PhaseEvents& e
   }
 }
 
+void PhaseRunner::fire_in_phase_event(const PhaseConfig& phase, std::size_t k, double t) {
+  const PhaseEvent& e = phase.events.at(k);
+  fired_.at(k) = 1;
+  apply_actions(*model_.mission().vehicle, phase, e.jettison, e.cut_off, e.ignite,
+                fmt::format("events[{}].", k), t, ds_);
+  if (!e.jettison.empty()) {
+    computation_ = std::make_unique<PhaseComputation>(model_, phase, ds_);
+    system_.set_phase(computation_.get(), ds_.phase_start_s());
+  }
+}
+
+void PhaseRunner::fire_events_already_met(const PhaseConfig& phase, double t, const VecX& x,
+                                          PhaseOutcome& out) {
+  if (phase.events.empty()) return;
+  PhaseEvents ev;
+  add_in_phase_events(system_, phase, ds_, fired_, ev);
+  std::vector<EventTag> met;
+  for (std::size_t i = 0; i < ev.events.size(); ++i) {
+    const ode::Event& e = ev.events[i];
+    if (e.dir == ode::Direction::either) continue;  // no side is "met"
+    const double g = e.g(t, x);
+    if (e.dir == ode::Direction::falling ? g < 0.0 : g > 0.0) met.push_back(ev.tags[i]);
+  }
+  for (const ScheduledEvent& s : ev.scheduled) {
+    if (s.t_s <= t) met.push_back(s.tag);
+  }
+  for (const EventTag& tag : met) {
+    fire_in_phase_event(phase, static_cast<std::size_t>(tag.event), t);
+    record_event(out, phase, tag, t, x);
+  }
+}
+
 void PhaseRunner::shut_down_burning() {
   const vehicle::Vehicle& veh = *model_.mission().vehicle;
   for (std::size_t i = 0; i < veh.motor_count(); ++i) {
@@ -282,6 +348,9 @@ bool PhaseRunner::handle_events(const PhaseConfig& phase, std::vector<EventTag> 
       continue;
     }
     if (tag.kind == EventKind::guidance_cutoff) shut_down_burning();
+    if (tag.kind == EventKind::phase_event) {
+      fire_in_phase_event(phase, static_cast<std::size_t>(tag.event), t);
+    }
     record_event(out, phase, tag, t, x);
     if (tag.kind == EventKind::ground_impact) {
       out.stop = StopReason::ground_impact;

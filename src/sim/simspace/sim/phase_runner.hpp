@@ -3,6 +3,7 @@
 /// its events; the trajectory rows it gives and the typed records of the events that happened
 /// in it (summary.json's `events` and `burnouts` are written from these, by kind).
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -65,6 +66,13 @@ class PhaseRunner {
   void add_guidance_instants(const PhaseConfig& phase, PhaseEvents& ev) const;
   /// Shuts down every motor burning (the explicit guidance's cut-off).
   void shut_down_burning();
+  /// Applies in-phase event `k`'s actions at t; a jettison builds the phase's blocks again
+  /// (the attached configuration is part of them).
+  void fire_in_phase_event(const PhaseConfig& phase, std::size_t k, double t);
+  /// Fires at the phase start the in-phase events whose condition already holds there: a
+  /// rising (falling) crossing already above (below) its value, a time already past.
+  void fire_events_already_met(const PhaseConfig& phase, double t, const VecX& x,
+                               PhaseOutcome& out);
 
   FlightSystem& system_;
   const FlightModel& model_;
@@ -74,6 +82,8 @@ class PhaseRunner {
   std::size_t phase_index_ = 0;
   bool last_phase_ = false;
   std::optional<GuidanceCycle> guidance_;  ///< the current phase's explicit guidance, if any
+  std::unique_ptr<PhaseComputation> computation_;  ///< the current phase's blocks
+  std::vector<char> fired_;  ///< per in-phase event of the current phase: fired already
 };
 
 /// Applies a phase's transitions (paper §2.6: jettison, cut off, ignite) at time t.

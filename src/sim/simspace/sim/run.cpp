@@ -30,6 +30,8 @@ std::string to_string(EventKind kind) {
       return "guidance_cutoff";
     case EventKind::guidance_cycle:
       return "guidance_cycle";
+    case EventKind::phase_event:
+      return "phase_event";
   }
   return "unknown";
 }

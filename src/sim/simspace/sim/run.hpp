@@ -45,6 +45,7 @@ enum class EventKind {
   end_unreachable,  ///< a phase started after every end time it has
   guidance_cutoff,  ///< explicit guidance cut the engines off: its target reached (ends the phase)
   guidance_cycle,   ///< an explicit guidance cycle (internal: not recorded)
+  phase_event,      ///< an in-phase event (PhaseConfig::events) fired: its actions applied
 };
 
 /// The text of an event kind ("end_condition", "burnout", ...), as summary.json writes it.
@@ -59,6 +60,8 @@ struct EventRecord {
   int motor = -1;           ///< for a burnout, the motor's index in the vehicle
   double t_s = 0.0;
   std::vector<double> sample;  ///< the trajectory columns at that instant [SI]
+  int event = -1;  ///< for an in-phase event, its index in the phase's events
+  VecX state;      ///< for an in-phase event, the integrator state there (a separation's)
 };
 
 /// Where a run stood at the start of one of its phases, before the phase's transitions: what

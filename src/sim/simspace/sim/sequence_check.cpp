@@ -30,6 +30,14 @@ class SequenceWalk {
       jettison(phase.jettison);
       cut_off(phase.cut_off);
       ignite(phase.ignite);
+      // In-phase events act between the phase's start and its end.
+      for (std::size_t k = 0; k < phase.events.size(); ++k) {
+        prefix_ = fmt::format("events[{}].", k);
+        jettison(phase.events[k].jettison);
+        cut_off(phase.events[k].cut_off);
+        ignite(phase.events[k].ignite);
+      }
+      prefix_.clear();
       check_ends(phase);
     }
     return std::move(faults_);
@@ -37,7 +45,7 @@ class SequenceWalk {
 
  private:
   void fault(const char* key, std::size_t item, std::string message) {
-    faults_.push_back({p_, key, item, std::move(message)});
+    faults_.push_back({p_, prefix_ + key, item, std::move(message)});
   }
 
   /// The index of `name` in the vehicle, or -1 (the loader has already refused unknown names).
@@ -138,6 +146,7 @@ class SequenceWalk {
   std::vector<SequenceFault> faults_;
   std::size_t p_ = 0;
   double earliest_start_s_ = 0.0;  ///< a lower bound of the phase's start time
+  std::string prefix_;  ///< "events[k]." while walking an in-phase event's actions
 };
 
 void SequenceWalk::check_ends(const PhaseConfig& phase) {

@@ -69,6 +69,9 @@ constexpr std::array k_columns = {
     angle("yaw_launch", "3-2-1 yaw from the launch-site NED frame (earth-fixed)"),
     angle("pitch_launch", "3-2-1 pitch from the launch-site NED frame"),
     angle("roll_launch", "3-2-1 roll from the launch-site NED frame"),
+    angle("yaw_launch_i", "3-2-1 yaw from the launch-inertial frame (launch-site NED at t = 0)"),
+    angle("pitch_launch_i", "3-2-1 pitch from the launch-inertial frame"),
+    angle("roll_launch_i", "3-2-1 roll from the launch-inertial frame"),
     angular_rate("p", "roll rate, body x, relative to ECI"),
     angular_rate("q", "pitch rate, body y, relative to ECI"),
     angular_rate("r", "yaw rate, body z, relative to ECI"),
@@ -84,6 +87,9 @@ constexpr std::array k_columns = {
     si("eci_x", "m", "inertial position x"),
     si("eci_y", "m", "inertial position y"),
     si("eci_z", "m", "inertial position z"),
+    si("eci_vx", "m/s", "inertial velocity x (ECI)"),
+    si("eci_vy", "m/s", "inertial velocity y (ECI)"),
+    si("eci_vz", "m/s", "inertial velocity z (ECI)"),
     si("radar_range", "m", "range from the tracking station (eq. 35-36)"),
     angle("radar_azimuth", "azimuth from the tracking station"),
     angle("radar_elevation", "elevation from the tracking station"),
@@ -232,11 +238,15 @@ std::vector<double> sample_trajectory(FlightSystem& system, const DiscreteState&
   o.push_back(v3(v.cg_body).x());
   for (int i = 0; i < 3; ++i) o.push_back(euler_ned[i]);
   for (int i = 0; i < 3; ++i) o.push_back(euler_launch[i]);
+  const Vec3 euler_launch_i =
+      math::euler321_from_dcm(c_body_eci * model.dcm_launch_i_from_eci().transpose());
+  for (int i = 0; i < 3; ++i) o.push_back(euler_launch_i[i]);
   for (int i = 0; i < 3; ++i) o.push_back(omega[i]);
   for (int i = 0; i < 3; ++i) o.push_back(v_body[i]);
   for (int i = 0; i < 3; ++i) o.push_back(topo[i]);
   for (int i = 0; i < 3; ++i) o.push_back(r_ecef[i]);
   for (int i = 0; i < 3; ++i) o.push_back(r_eci[i]);
+  for (int i = 0; i < 3; ++i) o.push_back(v_eci[i]);
   o.push_back(radar.range_m);
   o.push_back(radar.azimuth_rad);
   o.push_back(radar.elevation_rad);
