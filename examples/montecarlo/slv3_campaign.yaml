@@ -11,6 +11,11 @@ runs:
   set:
     # A constant wind for the wind dispersions below (the mission flies without wind).
     environment.wind: {constant: {speed: 5 m/s, from: 270 deg}}
+    # Thrust scales of the four solid motors, dispersed below (1: the nominal curves).
+    vehicle.stages[0].motors[0].thrust_scale: 1
+    vehicle.stages[1].motors[0].thrust_scale: 1
+    vehicle.stages[2].motors[0].thrust_scale: 1
+    vehicle.stages[3].motors[0].thrust_scale: 1
 
 dispersions:
   # Masses: dry structure of each stage, propellant loads, payload, heat shield.
@@ -24,6 +29,12 @@ dispersions:
      truncated_normal: {sd: 1.5 kg, min: -4 kg, max: 4 kg}}
   - {name: payload_mass, key: "vehicle.items[0].mass", uniform: {min: -1 kg, max: 1 kg}}
   - {name: heat_shield_mass, key: "vehicle.items[1].mass", normal: {sd: 3 kg}}
+  # Burn rate of each solid motor (grain temperature): thrust and flow by k at the same
+  # total impulse, the burn lasting 1/k as long (docs/mission-format.md, thrust_scale).
+  - {name: stage1_thrust_scale, key: "vehicle.stages[0].motors[0].thrust_scale", normal: {sd: 0.01}}
+  - {name: stage2_thrust_scale, key: "vehicle.stages[1].motors[0].thrust_scale", normal: {sd: 0.01}}
+  - {name: stage3_thrust_scale, key: "vehicle.stages[2].motors[0].thrust_scale", normal: {sd: 0.01}}
+  - {name: stage4_thrust_scale, key: "vehicle.stages[3].motors[0].thrust_scale", normal: {sd: 0.01}}
   # CG offset of the first stage's dry structure (a 6-DOF effect; 3-DOF flies the point mass).
   - {name: stage1_dry_cg, key: "vehicle.stages[0].dry.cg.x", normal: {sd: 0.05 m}}
   # Launch azimuth and the steering programme (kick angle, stage-2 and stage-3 pitch rates).

@@ -46,11 +46,21 @@ TEST(CampaignLoader, ReadsTheFastCampaign) {
 TEST(CampaignLoader, TheExampleCampaignLoadsWithItsImpactsAndZoneMargin) {
   const Campaign c = load_campaign(std::filesystem::path(SIMSPACE_SOURCE_DIR) /
                                    "examples/montecarlo/slv3_campaign.yaml");
-  EXPECT_EQ(c.dispersions.size(), 17u);
+  EXPECT_EQ(c.dispersions.size(), 21u);  // 17 and the four motors' thrust scales
   // The spent stages and the heat shield come down (range_safety.impacts of the mission).
   EXPECT_EQ(c.impact_parts.size(), 4u);
   EXPECT_EQ(c.derived_names, std::vector<std::string>{"range_safety.stage1_box.margin"});
   EXPECT_EQ(c.nominal_status, "ok");
+}
+
+TEST(CampaignLoader, TheGuidedDeltaCampaignLoadsItsKeysAddressedByName) {
+  // vehicle.stages[core].motors[rs27a]..., phases[pitch_over]...: keys by element name.
+  const Campaign c = load_campaign(std::filesystem::path(SIMSPACE_SOURCE_DIR) /
+                                   "examples/montecarlo/delta2_guided_campaign.yaml");
+  EXPECT_EQ(c.dispersions.size(), 5u);
+  EXPECT_EQ(c.nominal_status, "ok");
+  ASSERT_FALSE(c.nominal_outputs.empty());
+  EXPECT_NEAR(c.nominal_outputs[0], 600.0e3, 1.0e3);  // the guided perigee [m]
 }
 
 TEST(CampaignLoader, CommandLineOverridesSamplesAndSeed) {
