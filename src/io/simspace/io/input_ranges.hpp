@@ -119,6 +119,8 @@ inline constexpr Range k_thrust = non_negative("a thrust", Dim::force);
 inline constexpr Range k_positive_thrust = positive("a thrust", Dim::force);
 /// Electric thrusters reach 1e4 s.
 inline constexpr Range k_thrust_scale = closed("a thrust scale", Dim::dimensionless, 0.01, 10.0);
+inline constexpr Range k_thrust_shape = non_negative("a thrust shape value", Dim::dimensionless, 1.0e9);
+inline constexpr Range k_burn_time = closed("a burn time", Dim::time, 1.0e-3, 1.0e6);
 inline constexpr Range k_isp = positive("a specific impulse", Dim::time, 1.0e5);
 inline constexpr Range k_design_pressure = non_negative("a design pressure", Dim::pressure, 1.0e7);
 inline constexpr Range k_reference_pressure =

@@ -120,6 +120,31 @@ void write_range_safety_files(const std::filesystem::path& dir,
   });
 }
 
+/// What each motor delivers as the run used it: a solid motor's vacuum impulse, mean vacuum
+/// Isp and burn time (a thrust_shape scaled to its Isp reports them here), a liquid engine's
+/// vacuum thrust, Isp and full mass flow (thrust_scale applied).
+nlohmann::json motors_json(const vehicle::Vehicle& veh) {
+  nlohmann::json list = nlohmann::json::array();
+  for (std::size_t i = 0; i < veh.motor_count(); ++i) {
+    const vehicle::Motor& m = veh.motor(i);
+    nlohmann::json e = {{"name", m.name()}, {"vacuum_isp_s", m.vacuum_isp_s()}};
+    if (const vehicle::SolidMotor* solid = m.solid()) {
+      e["type"] = "solid";
+      e["vacuum_total_impulse_Ns"] = solid->vacuum_total_impulse_Ns();
+      e["burn_time_s"] = solid->burn_time_s();
+      e["thrust_scale"] = solid->config().thrust_scale;
+    } else {
+      const vehicle::LiquidMotor& liquid = *m.liquid();
+      e["type"] = "liquid";
+      e["vacuum_thrust_N"] = liquid.config().vacuum_thrust_N;
+      e["mass_flow_kg_s"] = liquid.full_mass_flow_kg_s();
+      e["thrust_scale"] = liquid.config().thrust_scale;
+    }
+    list.push_back(std::move(e));
+  }
+  return list;
+}
+
 }  // namespace
 
 std::string json_text(const nlohmann::json& j) {
@@ -208,6 +233,7 @@ nlohmann::json run_summary(const sim::MissionConfig& mission, const sim::RunResu
     prop[veh.stage(i).name] = result.propellant_left_kg[i];
   }
   j["propellant_left_kg"] = prop;
+  j["motors"] = motors_json(veh);
   j["performance"] = {{"wall_time_s", result.wall_time_s},
                       {"rhs_evaluations", result.rhs_evaluations},
                       {"steps", result.steps},

@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <array>
 #include <string>
 #include <utility>
 
@@ -28,23 +29,73 @@ std::pair<double, double> read_misalignment(const ConfigNode& motor) {
           read_in_or(*node, "eta", ranges::k_misalignment_eta, 0.0)};
 }
 
+/// A solid motor's thrust curve from `thrust_shape` (a normalised shape: any positive scale),
+/// an optional `burn_time` (the shape's time axis stretched to it) and `vacuum_isp`: the
+/// curve k * shape whose vacuum impulse is g0 Isp m_p (eq. 18: I_design = g0 Isp m_p - P_des
+/// A_e t_burn), the scale k from the shape's own integral (the motor's, exact for its method).
+interp::Table1D thrust_from_shape(const ConfigNode& m, const std::string& name,
+                                  double propellant_kg, double design_pressure_pa,
+                                  double exit_area_m2) {
+  const ConfigNode& node = m.at("thrust_shape", "a normalised thrust shape {time, value}");
+  const interp::Table1D shape =
+      read_table1d(node, ColumnSpec{"time", Dim::time, &ranges::k_time_since_ignition},
+                   ColumnSpec{"value", Dim::dimensionless, &ranges::k_thrust_shape},
+                   name + ".thrust_shape", interp::Extrapolation::clamp);
+  std::array<interp::Axis, 1> axes = shape.axes();
+  std::vector<double>& bp = axes[0].breakpoints;
+  if (const ConfigNode* burn = m.find("burn_time")) {
+    const double t_b = read_in(*burn, ranges::k_burn_time);
+    const double stretch = t_b / bp.back();
+    for (double& t : bp) t *= stretch;
+    bp.back() = t_b;
+  }
+  const double isp_s = read_in(m, "vacuum_isp", ranges::k_isp);
+  const interp::Table1D unit(name + ".thrust_shape", axes, shape.data(), shape.methods(), "N");
+  const vehicle::SolidMotorConfig probe{.name = name, .thrust_N_vs_time_s = unit,
+                                        .propellant_mass_kg = propellant_kg};
+  const double shape_impulse =
+      located(node, [&] { return vehicle::SolidMotor(probe); }).design_total_impulse_Ns();
+  const double design_impulse =
+      constants::k_g0_m_s2 * isp_s * propellant_kg - design_pressure_pa * exit_area_m2 * bp.back();
+  if (!(design_impulse > 0.0)) {
+    fail_at(m.at("vacuum_isp"), "the vacuum impulse g0 Isp m_p does not exceed the nozzle's "
+                                "pressure term P_des A_e t_burn: no thrust is left");
+  }
+  std::vector<double> thrust = shape.data();
+  for (double& f : thrust) f *= design_impulse / shape_impulse;
+  return interp::Table1D(name + ".thrust_curve", axes, std::move(thrust), shape.methods(), "N");
+}
+
+interp::Table1D read_thrust_curve(const ConfigNode& m, const std::string& name,
+                                  double propellant_kg, double design_pressure_pa,
+                                  double exit_area_m2) {
+  if (m.has("thrust_shape")) {
+    if (m.has("thrust_curve")) {
+      fail_at(m.at("thrust_shape"), "give thrust_curve or thrust_shape with vacuum_isp, not both");
+    }
+    return thrust_from_shape(m, name, propellant_kg, design_pressure_pa, exit_area_m2);
+  }
+  return read_table1d(
+      m.at("thrust_curve", "a thrust curve {time, thrust}, or thrust_shape and vacuum_isp"),
+      ColumnSpec{"time", Dim::time, &ranges::k_time_since_ignition},
+      ColumnSpec{"thrust", Dim::force, &ranges::k_thrust}, name + ".thrust_curve",
+      interp::Extrapolation::clamp);
+}
+
 vehicle::SolidMotorConfig read_solid(const ConfigNode& m, std::string name,
                                      const double* default_propellant_kg) {
+  const double p_des = read_in_or(m, "design_pressure", ranges::k_design_pressure, 0.0);
+  const double a_e = read_in_or(m, "nozzle_exit_area", ranges::k_nozzle_exit_area, 0.0);
+  const double propellant_kg = m.has("propellant_mass") || default_propellant_kg == nullptr
+                                   ? read_in(m, "propellant_mass", ranges::k_propellant_mass)
+                                   : *default_propellant_kg;
   vehicle::SolidMotorConfig c{
       .name = name,
-      .thrust_N_vs_time_s =
-          read_table1d(m.at("thrust_curve", "a thrust curve {time, thrust}"),
-                       ColumnSpec{"time", Dim::time, &ranges::k_time_since_ignition},
-                       ColumnSpec{"thrust", Dim::force, &ranges::k_thrust}, name + ".thrust_curve",
-                       interp::Extrapolation::clamp),
+      .thrust_N_vs_time_s = read_thrust_curve(m, name, propellant_kg, p_des, a_e),
+      .design_pressure_pa = p_des,
+      .nozzle_exit_area_m2 = a_e,
+      .propellant_mass_kg = propellant_kg,
   };
-  c.design_pressure_pa = read_in_or(m, "design_pressure", ranges::k_design_pressure, 0.0);
-  c.nozzle_exit_area_m2 = read_in_or(m, "nozzle_exit_area", ranges::k_nozzle_exit_area, 0.0);
-  if (m.has("propellant_mass") || default_propellant_kg == nullptr) {
-    c.propellant_mass_kg = read_in(m, "propellant_mass", ranges::k_propellant_mass);
-  } else {
-    c.propellant_mass_kg = *default_propellant_kg;
-  }
   std::tie(c.misalignment_xi_rad, c.misalignment_eta_rad) = read_misalignment(m);
   c.thrust_point_body_m = read_vec3_in_or_zero(m, "thrust_point", k_xyz, ranges::k_body_station);
   c.thrust_scale = read_in_or(m, "thrust_scale", ranges::k_thrust_scale, 1.0);
