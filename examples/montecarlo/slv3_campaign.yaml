@@ -16,6 +16,10 @@ runs:
     vehicle.stages[1].motors[0].thrust_scale: 1
     vehicle.stages[2].motors[0].thrust_scale: 1
     vehicle.stages[3].motors[0].thrust_scale: 1
+    # Density and aerodynamic coefficient multipliers, dispersed below (1: the nominal models).
+    environment.density_scale: 1
+    vehicle.aerodynamics[slv3_full].axial_scale: 1
+    vehicle.aerodynamics[slv3_full].normal_scale: 1
 
 dispersions:
   # Masses: dry structure of each stage, propellant loads, payload, heat shield.
@@ -35,6 +39,12 @@ dispersions:
   - {name: stage2_thrust_scale, key: "vehicle.stages[1].motors[0].thrust_scale", normal: {sd: 0.01}}
   - {name: stage3_thrust_scale, key: "vehicle.stages[2].motors[0].thrust_scale", normal: {sd: 0.01}}
   - {name: stage4_thrust_scale, key: "vehicle.stages[3].motors[0].thrust_scale", normal: {sd: 0.01}}
+  # Atmospheric density and the full vehicle's axial and normal force coefficients.
+  - {name: density_scale, key: environment.density_scale, normal: {sd: 0.05}}
+  - {name: axial_force_scale, key: "vehicle.aerodynamics[slv3_full].axial_scale",
+     normal: {sd: 0.05}}
+  - {name: normal_force_scale, key: "vehicle.aerodynamics[slv3_full].normal_scale",
+     normal: {sd: 0.05}}
   # CG offset of the first stage's dry structure (a 6-DOF effect; 3-DOF flies the point mass).
   - {name: stage1_dry_cg, key: "vehicle.stages[0].dry.cg.x", normal: {sd: 0.05 m}}
   # Launch azimuth and the steering programme (kick angle, stage-2 and stage-3 pitch rates).

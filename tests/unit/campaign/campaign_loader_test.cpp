@@ -46,7 +46,8 @@ TEST(CampaignLoader, ReadsTheFastCampaign) {
 TEST(CampaignLoader, TheExampleCampaignLoadsWithItsImpactsAndZoneMargin) {
   const Campaign c = load_campaign(std::filesystem::path(SIMSPACE_SOURCE_DIR) /
                                    "examples/montecarlo/slv3_campaign.yaml");
-  EXPECT_EQ(c.dispersions.size(), 21u);  // 17 and the four motors' thrust scales
+  // 17, the four motors' thrust scales, the density and two aerodynamic scales.
+  EXPECT_EQ(c.dispersions.size(), 24u);
   // The spent stages and the heat shield come down (range_safety.impacts of the mission).
   EXPECT_EQ(c.impact_parts.size(), 4u);
   EXPECT_EQ(c.derived_names, std::vector<std::string>{"range_safety.stage1_box.margin"});

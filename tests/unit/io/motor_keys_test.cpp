@@ -1,19 +1,36 @@
-// Motor keys: a solid motor given by a normalised thrust shape and its vacuum Isp (the curve
-// scaled to g0 Isp m_p, stretched to burn_time), and thrust_scale on both kinds of motor.
+// Dispersion and sizing keys of the vehicle and environment: a solid motor given by a
+// normalised thrust shape and its vacuum Isp (the curve scaled to g0 Isp m_p, stretched to
+// burn_time), thrust_scale on both kinds of motor, the aerodynamic axial and normal scales and
+// the environment's density scale.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "simspace/core/constants.hpp"
 #include "simspace/core/error.hpp"
 #include "simspace/io/config_loader.hpp"
+#include "simspace/io/environment_loader.hpp"
 #include "simspace/io/vehicle_loader.hpp"
 
 namespace simspace::io {
 namespace {
 
 constexpr double k_g0 = constants::k_g0_m_s2;
+
+io::VehicleModels models_of(const std::string& motor, const std::string& aero = "") {
+  const std::string text =
+      "vehicle:\n"
+      "  stages:\n"
+      "    - name: s\n"
+      "      dry: {mass: 100 kg, inertia: {xx: 1 kg*m^2, yy: 1 kg*m^2, zz: 1 kg*m^2}}\n"
+      "      propellant: {mass: 1000 kg}\n"
+      "      motors:\n"
+      "        - " + motor + "\n" +
+      (aero.empty() ? std::string() : "  aerodynamics:\n    - " + aero + "\n");
+  return read_vehicle(parse_config(text, "v.yaml").at("vehicle"));
+}
 
 vehicle::Vehicle vehicle_of(const std::string& motor) {
   const std::string text =
@@ -70,6 +87,48 @@ TEST(MotorKeys, ThrustScaleKeepsASolidsImpulseAndALiquidsIsp) {
   const vehicle::LiquidMotor& l = *liquid.motor(0).liquid();
   EXPECT_NEAR(l.config().vacuum_thrust_N, 9.0e3, 1e-9);
   EXPECT_NEAR(l.full_mass_flow_kg_s(), 9.0e3 / (k_g0 * 300.0), 1e-12);
+}
+
+TEST(DispersionKeys, AerodynamicScalesMultiplyTheAxialAndNormalForcesAndTheMoment) {
+  const std::string motor = "{name: m, type: liquid, vacuum_thrust: 10 kN, vacuum_isp: 300 s}";
+  const std::string body = "name: body, type: rocket, reference_area: 0.5 m^2, "
+                           "reference_diameter: 0.8 m, axial_force: 0.3, "
+                           "normal_force_slope: 2.5 1/rad, cp_station: -1 m";
+  const auto plain = models_of(motor, "{" + body + "}").aerodynamics.at(0);
+  const auto scaled =
+      models_of(motor, "{" + body + ", axial_scale: 1.2, normal_scale: 0.9}").aerodynamics.at(0);
+  vehicle::AeroInput in;
+  in.mach = 0.8;
+  in.alpha_rad = 0.05;
+  in.alpha_p_rad = 0.05;
+  in.alpha_total_rad = 0.05;
+  in.qbar_pa = 20.0e3;
+  in.airspeed_m_s = 270.0;
+  const vehicle::AeroOutput a = plain->evaluate(in);
+  const vehicle::AeroOutput b = scaled->evaluate(in);
+  ASSERT_NE(a.force_body_N.x(), 0.0);
+  EXPECT_NEAR(b.force_body_N.x(), 1.2 * a.force_body_N.x(), 1e-9 * std::abs(a.force_body_N.x()));
+  EXPECT_NEAR(b.force_body_N.z(), 0.9 * a.force_body_N.z(), 1e-9 * std::abs(a.force_body_N.z()) + 1e-12);
+  EXPECT_NEAR((b.moment_cg_body_Nm - 0.9 * a.moment_cg_body_Nm).norm(), 0.0,
+              1e-9 * a.moment_cg_body_Nm.norm() + 1e-12);
+  EXPECT_EQ(scaled->name(), "body");
+}
+
+TEST(DispersionKeys, TheDensityScaleMultipliesTheDensityOnly) {
+  const std::string base = "earth: wgs84\ngravity: j2\natmosphere: us76\nwind: none\n";
+  const math::Geodetic site{0.0, 0.0, 0.0};
+  const sim::EnvironmentConfig plain =
+      read_environment(parse_config(base, "e.yaml"), site, nullptr);
+  const sim::EnvironmentConfig scaled =
+      read_environment(parse_config(base + "density_scale: 1.15\n", "e.yaml"), site, nullptr);
+  const env::AtmosphereSample a = plain.atmosphere->at(20.0e3);
+  const env::AtmosphereSample b = scaled.atmosphere->at(20.0e3);
+  EXPECT_NEAR(b.density_kg_m3, 1.15 * a.density_kg_m3, 1e-15);
+  EXPECT_DOUBLE_EQ(b.pressure_pa, a.pressure_pa);
+  EXPECT_DOUBLE_EQ(b.speed_of_sound_m_s, a.speed_of_sound_m_s);
+  EXPECT_THROW(read_environment(parse_config("atmosphere: none\ndensity_scale: 1.1\n", "e.yaml"),
+                                site, nullptr),
+               InputError);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "simspace/core/constants.hpp"
+#include "simspace/env/scaled_atmosphere.hpp"
 #include "simspace/env/table_atmosphere.hpp"
 #include "simspace/env/us76_atmosphere.hpp"
 #include "simspace/io/loader_support.hpp"
@@ -206,6 +207,11 @@ sim::EnvironmentConfig read_environment(const ConfigNode& node, const math::Geod
   env.gravity = g.model;
   env.mu_m3_s2 = g.mu_m3_s2;
   env.atmosphere = atmosphere_model(node.find("atmosphere"), shared);
+  if (const ConfigNode* scale = node.find("density_scale")) {
+    if (!env.atmosphere) fail_at(*scale, "there is no atmosphere (atmosphere: none) to scale");
+    const double k = read_in(*scale, ranges::k_density_scale);
+    env.atmosphere = std::make_shared<env::ScaledDensityAtmosphere>(env.atmosphere, k);
+  }
   env.wind = read_wind(node.find("wind"));
   return env;
 }

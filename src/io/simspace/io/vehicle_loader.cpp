@@ -12,6 +12,7 @@
 #include "simspace/io/dave_ml_vehicle.hpp"
 #include "simspace/io/loader_support.hpp"
 #include "simspace/io/table_loader.hpp"
+#include "simspace/vehicle/scaled_aero.hpp"
 
 namespace simspace::io {
 namespace {
@@ -383,7 +384,12 @@ VehicleModels read_vehicle(const ConfigNode& node) {
   }
   if (const ConfigNode* aero = node.find("aerodynamics")) {
     for (const ConfigNode& a : aero->items()) {
-      auto model = read_aero(a);
+      std::shared_ptr<const vehicle::AeroModel> model = read_aero(a);
+      const double axial = read_in_or(a, "axial_scale", ranges::k_aero_scale, 1.0);
+      const double normal = read_in_or(a, "normal_scale", ranges::k_aero_scale, 1.0);
+      if (axial != 1.0 || normal != 1.0 || a.has("axial_scale") || a.has("normal_scale")) {
+        model = std::make_shared<vehicle::ScaledAero>(std::move(model), axial, normal);
+      }
       if (out.find_aero(model->name())) {
         throw InputError(a.at("name").where(),
                          "two aerodynamic models are called '" + model->name() + "'");
