@@ -103,6 +103,29 @@ TEST(ExplicitGuidanceFlight, TheFairingGoesWhereTheHeatFluxFallsThroughItsLimit)
   EXPECT_GT(e->sample.at(sim::column_index("altitude")), 100.0e3);
 }
 
+TEST(ExplicitGuidanceFlight, VelocityLossesBalanceEachPhasesSpeedChange) {
+  // d|v|/dt = ideal - gravity - drag - steering - pressure, less the control and
+  // jet-damping forces along v; the trapezoid over 1 s rows errs by ~h^2 |d2 rate / dt2|.
+  for (const char* dof : {"simulation.dof=3", "simulation.dof=6"}) {
+    const sim::RunResult r = fly("mission_guided.yaml", {dof});
+    ASSERT_EQ(r.velocity_losses.size(), 13u) << "one entry per phase";
+    double gravity = 0.0;
+    for (const sim::VelocityLosses& l : r.velocity_losses) {
+      const double balance = l.ideal_m_s - l.gravity_m_s - l.drag_m_s - l.steering_m_s -
+                             l.pressure_m_s;
+      const double tol = 1.0 + 2e-3 * l.ideal_m_s;
+      EXPECT_NEAR(balance, l.inertial_speed_change_m_s, tol) << dof << " " << l.phase;
+      gravity += l.gravity_m_s;
+    }
+    // The coast to apogee loses to gravity exactly what it loses in speed.
+    const sim::VelocityLosses& coast = r.velocity_losses[11];
+    EXPECT_EQ(coast.phase, "coast");
+    EXPECT_NEAR(coast.gravity_m_s, -coast.inertial_speed_change_m_s, 0.05);
+    EXPECT_DOUBLE_EQ(coast.ideal_m_s, 0.0);
+    EXPECT_GT(gravity, 1000.0);  // an ascent to orbit: ~1.5 km/s of gravity loss
+  }
+}
+
 TEST(ExplicitGuidanceFlight, TheCutOffMeetsTheOsculatingTarget) {
   // With the osculating apsides aimed at (no coast correction), the state at the first
   // cut-off is on the 185 x 600 km transfer orbit to the guidance's precision.

@@ -120,6 +120,33 @@ void write_range_safety_files(const std::filesystem::path& dir,
   });
 }
 
+/// The velocity losses of each phase and their sum (sim/velocity_losses.hpp) [m/s].
+nlohmann::json losses_json(const std::vector<sim::VelocityLosses>& phases) {
+  nlohmann::json list = nlohmann::json::array();
+  sim::VelocityLosses total;
+  total.phase = "total";
+  for (const sim::VelocityLosses& l : phases) {
+    list.push_back({{"phase", l.phase},
+                    {"ideal_m_s", l.ideal_m_s},
+                    {"gravity_m_s", l.gravity_m_s},
+                    {"drag_m_s", l.drag_m_s},
+                    {"steering_m_s", l.steering_m_s},
+                    {"pressure_m_s", l.pressure_m_s},
+                    {"inertial_speed_change_m_s", l.inertial_speed_change_m_s}});
+    total.ideal_m_s += l.ideal_m_s;
+    total.gravity_m_s += l.gravity_m_s;
+    total.drag_m_s += l.drag_m_s;
+    total.steering_m_s += l.steering_m_s;
+    total.pressure_m_s += l.pressure_m_s;
+  }
+  return {{"phases", list},
+          {"total", {{"ideal_m_s", total.ideal_m_s},
+                     {"gravity_m_s", total.gravity_m_s},
+                     {"drag_m_s", total.drag_m_s},
+                     {"steering_m_s", total.steering_m_s},
+                     {"pressure_m_s", total.pressure_m_s}}}};
+}
+
 /// What each motor delivers as the run used it: a solid motor's vacuum impulse, mean vacuum
 /// Isp and burn time (a thrust_shape scaled to its Isp reports them here), a liquid engine's
 /// vacuum thrust, Isp and full mass flow (thrust_scale applied).
@@ -234,6 +261,7 @@ nlohmann::json run_summary(const sim::MissionConfig& mission, const sim::RunResu
   }
   j["propellant_left_kg"] = prop;
   j["motors"] = motors_json(veh);
+  j["velocity_losses"] = losses_json(result.velocity_losses);
   j["performance"] = {{"wall_time_s", result.wall_time_s},
                       {"rhs_evaluations", result.rhs_evaluations},
                       {"steps", result.steps},

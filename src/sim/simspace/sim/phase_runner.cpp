@@ -104,6 +104,10 @@ void PhaseRunner::record(double t, const VecX& x, bool grid) {
   trajectory_.rows.push_back(grid && options_.grid_columns
                                  ? sample_columns(system_, ds_, t, x, *options_.grid_columns)
                                  : sample_trajectory(system_, ds_, t, x));
+  if (losses_ && !options_.grid_columns) {  // the workspace holds the evaluation at (t, x)
+    losses_->add(t, loss_rates(model_, system_.workspace(), ds_),
+                 x.segment<3>(model_.layout().v).norm());
+  }
   trajectory_.phase_of_row.push_back(ds_.phase());
   if (options_.progress) options_.progress(t, ds_.phase(), trajectory_.rows.back());
 }
@@ -165,6 +169,7 @@ PhaseOutcome PhaseRunner::fly(std::size_t p, double& t, VecX& x, const Mat3* sta
   PhaseOutcome out;
   out.start_attitude = attitude;
   guidance_.reset();
+  losses_.emplace(phase.name);
   try {
     if (phase.explicit_guidance) {
       guidance_.emplace(model_, p);
@@ -187,6 +192,8 @@ PhaseOutcome PhaseRunner::fly(std::size_t p, double& t, VecX& x, const Mat3* sta
     out.stop = StopReason::numerical;
     out.message = fmt::format("phase '{}': {}", phase.name, e.what());
   }
+  out.losses = losses_->losses();
+  losses_.reset();
   system_.set_phase(nullptr, t);  // the computation ends with this call
   computation_.reset();
   guidance_.reset();

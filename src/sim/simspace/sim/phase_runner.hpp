@@ -13,6 +13,7 @@
 #include "simspace/sim/guidance_cycle.hpp"
 #include "simspace/sim/phase_events.hpp"
 #include "simspace/sim/run.hpp"
+#include "simspace/sim/velocity_losses.hpp"
 
 namespace simspace::sim {
 
@@ -26,6 +27,7 @@ struct PhaseOutcome {
   long rhs_evaluations = 0;
   long steps = 0;
   Mat3 start_attitude = Mat3::Identity();  ///< the attitude the phase started from
+  VelocityLosses losses;  ///< over the phase's rows (zero for runs of grid columns only)
 };
 
 /// Flies the phases of one run, one at a time, on one FlightSystem and discrete state.
@@ -84,6 +86,7 @@ class PhaseRunner {
   std::optional<GuidanceCycle> guidance_;  ///< the current phase's explicit guidance, if any
   std::unique_ptr<PhaseComputation> computation_;  ///< the current phase's blocks
   std::vector<char> fired_;  ///< per in-phase event of the current phase: fired already
+  std::optional<LossIntegrator> losses_;  ///< the current phase's, for runs of whole rows
 };
 
 /// Applies a phase's transitions (paper §2.6: jettison, cut off, ignite) at time t.

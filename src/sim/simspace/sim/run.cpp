@@ -101,6 +101,7 @@ void fly_phases(const FlightModel& model, const RunOptions& options, std::size_t
     result.rhs_evaluations += outcome.rhs_evaluations;
     result.steps += outcome.steps;
     for (EventRecord& e : outcome.events) result.events.push_back(std::move(e));
+    result.velocity_losses.push_back(std::move(outcome.losses));
     if (outcome.stop) {
       result.reason = *outcome.stop;
       result.status = status_of(m, result.reason, p);
@@ -155,6 +156,10 @@ RunResult resume_mission(const FlightModel& model, const RunResult& base, std::s
                        base.events.begin() + static_cast<std::ptrdiff_t>(c.events));
   result.rhs_evaluations = c.rhs_evaluations;
   result.steps = c.steps;
+  result.velocity_losses.assign(
+      base.velocity_losses.begin(),
+      base.velocity_losses.begin() +
+          static_cast<std::ptrdiff_t>(std::min(phase, base.velocity_losses.size())));
   if (options.keep_checkpoints) {
     result.checkpoints.assign(base.checkpoints.begin(), it);
   }

@@ -13,6 +13,7 @@
 #include "simspace/flow/discrete_state.hpp"
 #include "simspace/sim/flight_model.hpp"
 #include "simspace/sim/trajectory.hpp"
+#include "simspace/sim/velocity_losses.hpp"
 
 namespace simspace::sim {
 
@@ -94,6 +95,9 @@ struct RunResult {
   double wall_time_s = 0.0;
   /// One per phase started, when RunOptions::keep_checkpoints.
   std::vector<PhaseCheckpoint> checkpoints;
+  /// One per phase flown: its velocity losses (sim/velocity_losses.hpp; zeros for a run that
+  /// records grid columns only).
+  std::vector<VelocityLosses> velocity_losses;
   /// Values of the whole run that its caller computed from it after the flight (an
   /// optimiser's range-safety margins, `range_safety.<zone>.margin`), by name [SI]; a run
   /// computes none itself.
