@@ -24,6 +24,12 @@ include(cmake/simspace_layer.cmake)
 # run by ctest, fails on an include outside the list and on a link that no include uses).
 simspace_add_layer(core)
 simspace_link(core fmt::fmt)
+# The version, written once above, as simspace/core/version.hpp (generated, installed with core).
+set(SIMSPACE_GENERATED_DIR "${PROJECT_BINARY_DIR}/generated")
+configure_file(cmake/version.hpp.in "${SIMSPACE_GENERATED_DIR}/core/simspace/core/version.hpp" @ONLY)
+target_include_directories(simspace_core PUBLIC "$<BUILD_INTERFACE:${SIMSPACE_GENERATED_DIR}/core>")
+install(FILES "${SIMSPACE_GENERATED_DIR}/core/simspace/core/version.hpp"
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/simspace/core)
 simspace_add_layer(math DEPENDS core)
 simspace_link(math Eigen3::Eigen)
 simspace_add_layer(ode DEPENDS core math)
@@ -51,6 +57,7 @@ find_package(nlohmann_json REQUIRED)
 simspace_link(io yaml-cpp nlohmann_json::nlohmann_json)
 
 simspace_write_layers("${PROJECT_BINARY_DIR}/simspace_layers.cmake")
+include(cmake/simspace_package.cmake)
 
 add_subdirectory(apps/simspace)
 add_subdirectory(tools)

@@ -1,9 +1,12 @@
+include(GNUInstallDirs)
+
 # simspace_add_layer(<name> [DEPENDS <layer>...])
 #
 # One static library per layer, named simspace_<name>, built from every .cpp in
 # src/<name>/simspace/<name>/. Its include root is src/<name>, so a header is
 # reached as "simspace/<name>/file.hpp" by this layer and by the layers that
 # depend on it, and by nothing else: an include against the arrow fails to build.
+# `cmake --install` installs the library and its headers, exported as simspace::<name>.
 function(simspace_add_layer name)
   cmake_parse_arguments(L "" "" "DEPENDS" ${ARGN})
   set(dir "${PROJECT_SOURCE_DIR}/src/${name}")
@@ -19,7 +22,15 @@ function(simspace_add_layer name)
     set(scope INTERFACE)
   endif()
   add_library(simspace::${name} ALIAS simspace_${name})
-  target_include_directories(simspace_${name} ${scope} "${dir}")
+  target_include_directories(simspace_${name} ${scope} "$<BUILD_INTERFACE:${dir}>"
+                             "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+  # Installed as simspace::<name> (simspaceConfig.cmake), its headers under include/simspace/.
+  set_target_properties(simspace_${name} PROPERTIES EXPORT_NAME ${name})
+  install(TARGETS simspace_${name} EXPORT simspaceTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY "${dir}/simspace" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+          FILES_MATCHING PATTERN "*.hpp")
   target_compile_features(simspace_${name} ${scope} cxx_std_20)
   foreach(dep IN LISTS L_DEPENDS)
     target_link_libraries(simspace_${name} ${scope} simspace_${dep})

@@ -54,3 +54,16 @@ if(TARGET simspace)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.sh $<TARGET_FILE:simspace>)
   set_tests_properties(InputCorpus.EveryCaseExitsAsDocumentedAndNamesItsKey PROPERTIES TIMEOUT 900)
 endif()
+
+# The installed package: `cmake --install` into a fresh prefix, a project outside the tree
+# (tests/consumer/) built against it alone, flying the SLV-3 mission to orbit.
+add_test(NAME Package.AConsumerBuildsAgainstTheInstallAndFliesSlv3ToOrbit
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_test
+                 -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DMISSION=${PROJECT_SOURCE_DIR}/examples/slv3/mission.yaml
+                 -DCOMPILER=${CMAKE_CXX_COMPILER} "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+                 "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.cmake)
+set_tests_properties(Package.AConsumerBuildsAgainstTheInstallAndFliesSlv3ToOrbit PROPERTIES
+                     TIMEOUT 900 PASS_REGULAR_EXPRESSION "flight: ok")

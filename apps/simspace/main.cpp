@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "simspace/core/error.hpp"
+#include "simspace/core/version.hpp"
 
 namespace {
 
@@ -37,7 +38,7 @@ std::string command_names(const CLI::App& app) {
 int main(int argc, char** argv) {
   CLI::App app{"simspace: simulation and optimisation of launch-vehicle ascent"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "simspace 0.1.0");
+  app.set_version_flag("--version", std::string("simspace ") + simspace::k_version);
   int exit_code = 0;
   simspace::app::register_env_command(app);
   simspace::app::register_mission_commands(app, exit_code);
