@@ -9,6 +9,16 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SIMSPACE_WERROR "Treat warnings as errors" ON)
 option(SIMSPACE_BUILD_TESTS "Build the unit and validation tests" ON)
 option(SIMSPACE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# The Python module needs pybind11 and an interpreter with numpy: Debian's /usr/bin/python3.
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+set(PYTHON_EXECUTABLE "${Python3_EXECUTABLE}")  # pybind11's own search of the interpreter
+find_package(pybind11 CONFIG QUIET)
+set(python_default OFF)
+if(pybind11_FOUND AND Python3_FOUND)
+  set(python_default ON)
+endif()
+option(SIMSPACE_BUILD_PYTHON "Build the Python module (pybind11)" ${python_default})
 option(SIMSPACE_BUILD_FUZZ "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 set(SIMSPACE_VALIDATION_DIR "${PROJECT_SOURCE_DIR}/../shared/validation"
     CACHE PATH "Reference data produced by others (NESC check-cases, US76 tables)")
@@ -60,6 +70,9 @@ simspace_write_layers("${PROJECT_BINARY_DIR}/simspace_layers.cmake")
 include(cmake/simspace_package.cmake)
 
 add_subdirectory(apps/simspace)
+if(SIMSPACE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(tools)
 
 if(SIMSPACE_BUILD_TESTS)

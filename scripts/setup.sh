@@ -12,6 +12,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   libeigen3-dev libfmt-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libnlopt-cxx-dev
   libgtest-dev libgmock-dev libbenchmark-dev libpugixml-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests
 )
 
 missing=()

@@ -67,3 +67,17 @@ add_test(NAME Package.AConsumerBuildsAgainstTheInstallAndFliesSlv3ToOrbit
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.cmake)
 set_tests_properties(Package.AConsumerBuildsAgainstTheInstallAndFliesSlv3ToOrbit PROPERTIES
                      TIMEOUT 900 PASS_REGULAR_EXPRESSION "flight: ok")
+
+# The Python module's pytest files (tests/python/), one CTest test each, importing the module
+# from the build tree; the program's outputs are what they compare with.
+if(SIMSPACE_BUILD_PYTHON)
+  file(GLOB python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py")
+  foreach(test_file IN LISTS python_tests)
+    get_filename_component(stem "${test_file}" NAME_WE)
+    add_test(NAME Python.${stem}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider "${test_file}"
+             WORKING_DIRECTORY "${PROJECT_BINARY_DIR}")
+    set_tests_properties(Python.${stem} PROPERTIES TIMEOUT 600 LABELS python ENVIRONMENT
+      "PYTHONPATH=${SIMSPACE_PYTHON_DIR};SIMSPACE_SOURCE_DIR=${PROJECT_SOURCE_DIR};SIMSPACE_CLI=$<TARGET_FILE:simspace>;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()

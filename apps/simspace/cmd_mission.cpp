@@ -15,6 +15,7 @@
 #include "simspace/core/constants.hpp"
 #include "simspace/core/error.hpp"
 #include "simspace/io/config_loader.hpp"
+#include "simspace/io/mission_flight.hpp"
 #include "simspace/io/mission_loader.hpp"
 #include "simspace/io/range_safety_outputs.hpp"
 #include "simspace/io/run_outputs.hpp"
@@ -161,7 +162,6 @@ int run(const MissionOptions& o) {
   const io::MissionBuild build = io::build_mission_parts(root);
   const std::shared_ptr<const sim::MissionConfig> mission = build.mission;
   const safety::RangeSafetyConfig& safety_config = build.range_safety;
-  const sim::FlightModel model(mission);
   const std::filesystem::path dir = output_dir(o);
   io::prepare_output_dir(dir, "-o");
   Progress progress(!o.quiet && isatty(fileno(stderr)) != 0);
@@ -169,9 +169,9 @@ int run(const MissionOptions& o) {
   options.progress = [&](double t, std::size_t phase, const std::vector<double>& row) {
     progress.update(t, mission->phases.at(phase).name, row);
   };
-  options.keep_checkpoints = safety_config.enabled && safety_config.impacts;
-  const sim::RunResult result = sim::run_mission(model, options);
-  const safety::RangeSafetyResult rs = safety::analyse_run(*mission, result, safety_config);
+  const io::MissionFlight flight = io::fly_mission(build, options);
+  const sim::RunResult& result = flight.result;
+  const safety::RangeSafetyResult& rs = flight.safety;
   const io::OutputFiles files = io::write_run_outputs(
       dir, *mission, result, safety_config.enabled ? &rs : nullptr, safety_config.ground_track);
   if (!o.quiet) {

@@ -35,10 +35,6 @@ struct OptimizeOptions {
   bool quiet = false;
 };
 
-/// Keys of the mission (trajectory NLP) part of a problem file.
-constexpr std::string_view k_mission_keys[] = {"mission",     "runs",        "design_variables",
-                                               "objective",   "constraints", "solver"};
-
 void write_json(const std::filesystem::path& file, const nlohmann::json& j) {
   std::filesystem::create_directories(file.parent_path());
   std::ofstream out(file);
@@ -64,42 +60,6 @@ void print_staging(const nlohmann::json& s, bool quiet) {
   fmt::print("lift-off mass {:.3f} kg, structure {:.3f} kg, propellant {:.3f} kg\n",
              s.value("liftoff_mass_kg", 0.0), s.value("structure_mass_kg", 0.0),
              s.value("propellant_mass_kg", 0.0));
-}
-
-/// Checks that the problem has a part the level can solve and no unknown top-level key; loads
-/// the mission part for level 2 (null otherwise). Reported before any output is written.
-std::shared_ptr<io::MissionProblem> read_problem(const io::ConfigNode& root,
-                                                 const std::filesystem::path& problem_file,
-                                                 int level) {
-  root.ignore("name");
-  root.ignore("description");
-  const bool has_staging = root.has("staging");
-  const bool has_mission = io::has_mission_problem(root);
-  if (!has_staging && !has_mission) {
-    throw InputError(root.where(),
-                     "a problem file needs a staging: section (levels 1 and 2) or a mission: "
-                     "part (level 2), see docs/optimization.md");
-  }
-  if (level == 1 && !has_staging) {
-    throw InputError(root.where(), "level 1 needs a staging: section (the mission part is a "
-                                   "level-2 problem: use --level 2)");
-  }
-  std::shared_ptr<io::MissionProblem> mission;
-  if (has_mission && level == 2) {
-    mission = io::load_mission_problem(root, problem_file);
-  } else {
-    for (std::string_view key : k_mission_keys) root.ignore(key);
-  }
-  // The keys inside the sections are checked by the final require_all_used, as they are read.
-  for (const io::ConfigNode& entry : root.entries()) {
-    if (!entry.used() && entry.name() != "staging") {
-      throw InputError(entry.where(),
-                       "unknown key '" + entry.name() + "' in a problem file (keys: name, "
-                       "description, staging, mission, runs, design_variables, objective, "
-                       "constraints, solver)");
-    }
-  }
-  return mission;
 }
 
 /// Prints a solved trajectory NLP: design variables, constraints, cost and output files.
@@ -166,7 +126,7 @@ int optimize(const OptimizeOptions& o) {
   const std::filesystem::path dir =
       o.out_dir.empty() ? std::filesystem::path("out") / problem_file.stem()
                         : std::filesystem::path(o.out_dir);
-  const std::shared_ptr<io::MissionProblem> mission = read_problem(root, problem_file, o.level);
+  const std::shared_ptr<io::MissionProblem> mission = io::read_problem(root, problem_file, o.level);
   io::prepare_output_dir(dir, "-o");
   int status = 0;
   std::ostream discard(nullptr);  // a stream without a buffer drops what it is given
@@ -217,7 +177,7 @@ std::string check_problem(const std::filesystem::path& file) {
   const bool has_mission = io::has_mission_problem(root);
   // The level `simspace optimize` runs by default, unless the file holds only what level 1 runs.
   const int level = has_mission || (staging != nullptr && staging->has("trajectory")) ? 2 : 1;
-  const std::shared_ptr<io::MissionProblem> mission = read_problem(root, file, level);
+  const std::shared_ptr<io::MissionProblem> mission = io::read_problem(root, file, level);
   if (staging != nullptr) (void)io::read_sizing_study(*staging, level);
   root.require_all_used();
   std::string what = fmt::format("level {}", level);

@@ -10,6 +10,7 @@
 
 #include "simspace/core/error.hpp"
 #include "simspace/io/config_loader.hpp"
+#include "simspace/io/quantity.hpp"
 
 namespace simspace::io {
 namespace {
@@ -82,6 +83,18 @@ std::shared_ptr<const sim::MissionConfig> MissionParameters::apply(
     throw;
   }
   return build_.mission;
+}
+
+double MissionParameters::value_si(std::size_t i) const {
+  const Handle& h = handles_.at(i);
+  return parse_quantity(h.node->as_string(), h.node->where()).value_si;
+}
+
+double MissionParameters::value_si(std::size_t i, std::string_view text) const {
+  const Handle& h = handles_.at(i);
+  const SourceLocation where{source_, 0, h.key};
+  const Quantity now = parse_quantity(h.node->as_string(), h.node->where());
+  return now.has_unit ? parse_quantity(text, now.dim, where) : parse_quantity(text, where).value_si;
 }
 
 void MissionParameters::rebuild(bool whole) {

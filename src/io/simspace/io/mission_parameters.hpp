@@ -11,6 +11,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "simspace/io/config_node.hpp"
@@ -37,6 +38,15 @@ class MissionParameters {
   std::shared_ptr<const sim::MissionConfig> mission() const noexcept { return build_.mission; }
   /// The tree with the values last applied.
   const ConfigNode& tree() const noexcept { return tree_; }
+  /// The mission with what it was built from (its range-safety section among them).
+  const MissionBuild& build() const noexcept { return build_; }
+
+  /// The value of key `i` in the tree now [SI] (radians for an angle).
+  double value_si(std::size_t i) const;
+  /// `text` ("140 deg", "2.5e3 kg") as a value of key `i` [SI]: InputError at the key when its
+  /// unit is of another dimension than the key's value in the mission (a key written as a plain
+  /// number takes any quantity, as the mission would read it).
+  double value_si(std::size_t i, std::string_view text) const;
 
   /// Writes `values_si` (one per key, SI) and returns the mission flown with them. Keys whose
   /// value did not change cost nothing. InputError when the count differs from size() or a

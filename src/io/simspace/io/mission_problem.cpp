@@ -674,9 +674,46 @@ trajopt::MissionRuns mission_runs(std::shared_ptr<MissionParameters> parameters,
   return runs;
 }
 
+/// Keys of the mission (trajectory NLP) part of a problem file.
+constexpr std::string_view k_mission_keys[] = {"mission",     "runs",        "design_variables",
+                                               "objective",   "constraints", "solver"};
+
 }  // namespace
 
 bool has_mission_problem(const ConfigNode& root) { return root.has("mission"); }
+
+std::shared_ptr<MissionProblem> read_problem(const ConfigNode& root, const fs::path& problem_file,
+                                             int level) {
+  root.ignore("name");
+  root.ignore("description");
+  const bool has_staging = root.has("staging");
+  const bool has_mission = has_mission_problem(root);
+  if (!has_staging && !has_mission) {
+    throw InputError(root.where(),
+                     "a problem file needs a staging: section (levels 1 and 2) or a mission: "
+                     "part (level 2), see docs/optimization.md");
+  }
+  if (level == 1 && !has_staging) {
+    throw InputError(root.where(), "level 1 needs a staging: section (the mission part is a "
+                                   "level-2 problem: use --level 2)");
+  }
+  std::shared_ptr<MissionProblem> mission;
+  if (has_mission && level == 2) {
+    mission = load_mission_problem(root, problem_file);
+  } else {
+    for (std::string_view key : k_mission_keys) root.ignore(key);
+  }
+  // The keys inside the sections are checked by the final require_all_used, as they are read.
+  for (const ConfigNode& entry : root.entries()) {
+    if (!entry.used() && entry.name() != "staging") {
+      throw InputError(entry.where(),
+                       "unknown key '" + entry.name() + "' in a problem file (keys: name, "
+                       "description, staging, mission, runs, design_variables, objective, "
+                       "constraints, solver)");
+    }
+  }
+  return mission;
+}
 
 std::vector<double> key_values(const MissionProblem& problem,
                                const std::vector<double>& values_si) {

@@ -75,6 +75,13 @@ struct MissionProblem {
 /// True if a problem tree has a trajectory (mission) part: a `mission:` key.
 bool has_mission_problem(const ConfigNode& root);
 
+/// Checks that a problem file's tree has a part `level` (1 or 2) can solve (a `staging:`
+/// section, levels 1 and 2; a mission part, level 2) and no unknown top-level key; loads and
+/// returns the mission part for level 2 (null otherwise: its keys are then ignored). Reported
+/// before any output is written; the caller reads `staging:` and calls root.require_all_used().
+std::shared_ptr<MissionProblem> read_problem(const ConfigNode& root,
+                                             const std::filesystem::path& problem_file, int level);
+
 /// Reads the mission part of a problem file (keys `mission`, `runs`, `design_variables`,
 /// `objective`, `constraints`, `solver`), loads the mission, checks that it builds and flies
 /// with the initial design values, and returns the problem. Marks the keys it reads; the

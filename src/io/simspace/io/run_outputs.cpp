@@ -160,7 +160,8 @@ void write_trajectory_csv(const sim::Trajectory& trajectory, std::ostream& out,
   }
 }
 
-nlohmann::json run_summary(const sim::MissionConfig& mission, const sim::RunResult& result) {
+nlohmann::json run_summary(const sim::MissionConfig& mission, const sim::RunResult& result,
+                           const safety::RangeSafetyResult* safety) {
   nlohmann::json j;
   j["mission"] = mission.name;
   j["dof"] = mission.simulation.dof == sim::Dof::six ? 6 : 3;
@@ -212,6 +213,10 @@ nlohmann::json run_summary(const sim::MissionConfig& mission, const sim::RunResu
                       {"rhs_evaluations", result.rhs_evaluations},
                       {"steps", result.steps},
                       {"output_rows", tr.rows.size()}};
+  if (safety != nullptr) {
+    j["impacts"] = impacts_json(*safety);
+    j["range_safety"] = range_safety_json(*safety);
+  }
   return j;
 }
 
@@ -246,12 +251,7 @@ OutputFiles write_run_outputs(const std::filesystem::path& dir, const sim::Missi
     write_trajectory_csv(result.trajectory, out, extra);
   });
   write_atomically(files.summary, [&](std::ostream& out) {
-    nlohmann::json summary = run_summary(mission, result);
-    if (safety != nullptr) {
-      summary["impacts"] = impacts_json(*safety);
-      summary["range_safety"] = range_safety_json(*safety);
-    }
-    out << json_text(summary) << "\n";
+    out << json_text(run_summary(mission, result, safety)) << "\n";
   });
   if (safety != nullptr) write_range_safety_files(dir, mission, result, *safety, ground_track, files);
   return files;

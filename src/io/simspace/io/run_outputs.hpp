@@ -24,9 +24,11 @@ namespace simspace::io {
 void write_trajectory_csv(const sim::Trajectory& trajectory, std::ostream& out,
                           std::span<const ExtraColumn> extra = {});
 
-/// The JSON summary of a run; trajectory values in their written units (key suffixes and
-/// "unit" fields name them).
-nlohmann::json run_summary(const sim::MissionConfig& mission, const sim::RunResult& result);
+/// The JSON summary of a run (summary.json); trajectory values in their written units (key
+/// suffixes and "unit" fields name them). With `safety`, the run's range-safety pass: its
+/// `impacts` array and `range_safety` object too.
+nlohmann::json run_summary(const sim::MissionConfig& mission, const sim::RunResult& result,
+                           const safety::RangeSafetyResult* safety = nullptr);
 
 /// The text of `j` as the outputs write it: indented by 2, and never failing (a string that is
 /// not UTF-8, which the loaders refuse, would be written with U+FFFD in place of bad bytes).

@@ -1,0 +1,149 @@
+"""simspace: launch-vehicle ascent simulation and optimisation from Python.
+
+    import simspace
+    m = simspace.Mission.load("examples/slv3/mission.yaml")
+    m.set("launch.azimuth", "140 deg")      # a quantity's text, or a float in SI
+    r = m.run(dof=6)
+    r.trajectory["altitude"]                 # numpy array [m]
+    r.summary["final_orbit"]                 # the content of summary.json
+
+Values are SI (angles in radians) except in `summary`, which holds what summary.json holds
+(its key suffixes and "unit" fields name the units). Bad input raises simspace.InputError,
+carrying .file, .line and .key. Flights and optimisations release the GIL.
+"""
+
+import os
+
+from ._simspace import Atmosphere, InputError, NumericalError, __version__
+from . import _simspace
+
+__all__ = ["Atmosphere", "InputError", "Mission", "NumericalError", "OptimizationResult",
+           "RunResult", "Trajectory", "optimize", "__version__"]
+
+
+class Trajectory(dict):
+    """The trajectory of a run: column name -> numpy array, one value per output row, in SI.
+
+    The columns are those of trajectory.csv (docs/outputs.md), with `phase` (the phase of each
+    row) after `time`, and the IIP columns when the mission has a range-safety pass. `units`
+    maps each column to its SI unit ("rad", "m/s", "1" ...)."""
+
+    def __init__(self, columns, units):
+        super().__init__(columns)
+        self.units = dict(units)
+
+    def to_pandas(self):
+        """The trajectory as a pandas.DataFrame (ImportError when pandas is not installed)."""
+        import pandas
+        return pandas.DataFrame(dict(self))
+
+
+class RunResult:
+    """A flown mission: `status` ("completed", "incomplete", "failed"), `message`,
+    `trajectory` (a Trajectory), `summary` (dict: the content of summary.json) and `events`
+    (a list of dicts: phase, name, kind, ends_phase, time [s], state: every column [SI])."""
+
+    def __init__(self, flight):
+        self._flight = flight
+        self._trajectory = None
+        self._summary = None
+        self._events = None
+
+    @property
+    def status(self):
+        return self._flight.status
+
+    @property
+    def message(self):
+        return self._flight.message
+
+    @property
+    def trajectory(self):
+        if self._trajectory is None:
+            self._trajectory = Trajectory(*self._flight.trajectory_columns())
+        return self._trajectory
+
+    @property
+    def summary(self):
+        if self._summary is None:
+            self._summary = self._flight.summary()
+        return self._summary
+
+    @property
+    def events(self):
+        if self._events is None:
+            self._events = self._flight.events()
+        return self._events
+
+    def __repr__(self):
+        return f"<simspace.RunResult {self.status}: {self.message}>"
+
+
+class Mission:
+    """A mission file, loaded and built; its numeric keys can be set and read, and it can be
+    flown any number of times. Create it with Mission.load(path)."""
+
+    def __init__(self, core):
+        self._core = core
+
+    @classmethod
+    def load(cls, path):
+        """Reads and builds the mission file `path` (simspace.InputError on bad input)."""
+        return cls(_simspace._Mission(os.fspath(path)))
+
+    def set(self, key, value):
+        """Sets the numeric mission key `key` ("launch.azimuth", "phases[1].end.time",
+        "vehicle.payload.mass"): `value` is a quantity's text ("140 deg", checked against the
+        key's dimension) or a number in SI (radians for an angle). A value the mission rejects
+        raises simspace.InputError and leaves the mission as it was."""
+        if isinstance(value, str):
+            self._core.set(key, value)
+        else:
+            self._core.set(key, float(value))
+
+    def get(self, key):
+        """The value of numeric key `key` now, in SI (radians for an angle)."""
+        return self._core.get(key)
+
+    @property
+    def file(self):
+        return self._core.file
+
+    def run(self, dof=None):
+        """Flies the mission as `simspace run` does (with its range-safety pass) in `dof`
+        degrees of freedom (3 or 6; None: as the file says) and returns a RunResult. The GIL
+        is released while it flies: threads may fly several missions at once."""
+        if dof not in (None, 3, 6):
+            raise ValueError(f"dof must be 3 or 6, got {dof!r}")
+        return RunResult(self._core.run(dof or 0))
+
+
+class OptimizationResult:
+    """A solved trajectory NLP: `converged`, `message`, `values` (design variable -> optimum
+    [SI]), `summary` (dict: the content of the summary.json written), `history` (one dict per
+    outer iteration: iteration, runs, objective [SI], max_violation, values, constraints) and
+    `out_dir` (where mission.yaml, history.csv, summary.json and trajectory.csv were written)."""
+
+    def __init__(self, raw, out_dir):
+        self.summary = raw["summary"]
+        self.history = raw["history"]
+        names = [v["name"] for v in self.summary["design_variables"]]
+        self.values = dict(zip(names, raw["values"]))
+        self.converged = bool(self.summary["converged"])
+        self.message = self.summary["message"]
+        self.out_dir = out_dir
+
+    def __repr__(self):
+        state = "converged" if self.converged else "not converged"
+        return f"<simspace.OptimizationResult {state}: {self.message}>"
+
+
+def optimize(problem, out_dir=None):
+    """Solves the trajectory NLP of the problem file `problem` (level 2, docs/optimization.md)
+    as `simspace optimize --level 2` does, writing its outputs into `out_dir` (default
+    out/<problem name>), and returns an OptimizationResult."""
+    problem = os.fspath(problem)
+    if out_dir is None:
+        out_dir = os.path.join("out", os.path.splitext(os.path.basename(problem))[0])
+    out_dir = os.fspath(out_dir)
+    return OptimizationResult(_simspace._optimize(problem, out_dir), out_dir)
