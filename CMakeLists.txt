@@ -65,6 +65,10 @@ find_package(yaml-cpp REQUIRED)
 simspace_add_layer(io DEPENDS core daveml env guidance hste math nlp ode safety sim staging trajopt vehicle)
 find_package(nlohmann_json REQUIRED)
 simspace_link(io yaml-cpp nlohmann_json::nlohmann_json)
+# report.html from a run's output folder, its front-end libraries inlined at build time.
+simspace_add_layer(report DEPENDS core)
+simspace_link(report nlohmann_json::nlohmann_json)
+include(cmake/simspace_report_assets.cmake)
 
 simspace_write_layers("${PROJECT_BINARY_DIR}/simspace_layers.cmake")
 include(cmake/simspace_package.cmake)

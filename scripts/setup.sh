@@ -13,7 +13,12 @@ packages=(
   libeigen3-dev libfmt-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libnlopt-cxx-dev
   libgtest-dev libgmock-dev libbenchmark-dev libpugixml-dev
   pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests
+  chromium  # the report's browser test (driven by playwright-core from npm, never downloaded)
 )
+# The report's front-end libraries come from npm (report/package-lock.json): Debian's nodejs
+# and npm unless a node and npm are already on the PATH.
+command -v node >/dev/null 2>&1 || packages+=(nodejs)
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -81,3 +81,17 @@ if(SIMSPACE_BUILD_PYTHON)
       "PYTHONPATH=${SIMSPACE_PYTHON_DIR};SIMSPACE_SOURCE_DIR=${PROJECT_SOURCE_DIR};SIMSPACE_CLI=$<TARGET_FILE:simspace>;PYTHONDONTWRITEBYTECODE=1")
   endforeach()
 endif()
+
+# The report in a real browser (Debian's chromium, headless, driven by playwright-core from
+# report/package-lock.json): no console error, every plot drawn, the map's paths present, and a
+# screenshot of the SLV-3 report saved as build/<preset>/report_test/report_slv3.png. Release
+# builds only (the sanitised and debug builds fly too slowly for a browser's patience).
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND TARGET simspace)
+  add_test(NAME Report.TheSlv3ReportOpensInChromiumWithEveryPlotAndTheMapDrawn
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.sh $<TARGET_FILE:simspace>
+                   ${PROJECT_SOURCE_DIR}/examples/slv3/mission.yaml
+                   ${PROJECT_BINARY_DIR}/report_test
+                   ${SIMSPACE_NPM_DIR}/node_modules/playwright-core)
+  set_tests_properties(Report.TheSlv3ReportOpensInChromiumWithEveryPlotAndTheMapDrawn PROPERTIES
+                       TIMEOUT 300 LABELS browser)
+endif()

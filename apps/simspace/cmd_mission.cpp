@@ -19,6 +19,7 @@
 #include "simspace/io/mission_loader.hpp"
 #include "simspace/io/range_safety_outputs.hpp"
 #include "simspace/io/run_outputs.hpp"
+#include "simspace/report/html_report.hpp"
 #include "simspace/safety/range_safety.hpp"
 #include "simspace/sim/run.hpp"
 #include "simspace/sim/trajectory.hpp"
@@ -32,6 +33,7 @@ struct MissionOptions {
   int dof = 0;  // 0: as the file says
   std::string out_dir;
   bool quiet = false;
+  bool report = false;  ///< also write report.html into the output folder
 };
 
 /// The --set assignments of `o`, with --dof as one more.
@@ -179,6 +181,10 @@ int run(const MissionOptions& o) {
     print_impacts(rs);
     print_zones(rs);
   }
+  if (o.report) {
+    const std::filesystem::path page = report::write_report(dir);
+    if (!o.quiet) fmt::print("         {}\n", page.string());
+  }
   // Zone violations and a casualty expectation above its limit are findings of the analysis,
   // not failures of the flight: always on stderr, the exit status stays the flight's.
   for (const std::string& finding : io::range_safety_findings(rs)) {
@@ -202,6 +208,8 @@ void register_mission_commands(CLI::App& app, int& exit_code) {
   add_common(run_cmd, *run_opts);
   run_cmd->add_option("-o,--output", run_opts->out_dir, "Output folder (default out/<mission>)");
   run_cmd->add_flag("-q,--quiet", run_opts->quiet, "Print nothing but errors");
+  run_cmd->add_flag("--report", run_opts->report,
+                    "Also write report.html into the output folder (simspace report)");
   run_cmd->callback([run_opts, &exit_code] { exit_code = run(*run_opts); });
 
   auto plan_opts = std::make_shared<MissionOptions>();

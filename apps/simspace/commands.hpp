@@ -24,6 +24,9 @@ void register_mission_commands(CLI::App& app, int& exit_code);
 /// `simspace export-dml VEHICLE -o DIR`: the vehicle's aerodynamic models and mass properties
 /// as DAVE-ML files, with a vehicle file that reads them back.
 void register_export_command(CLI::App& app);
+/// `simspace report OUT_DIR`: report.html from a run's or an optimisation's output folder.
+void register_report_command(CLI::App& app);
+
 /// `simspace optimize`: levels 1 and 2 of the optimisation hierarchy. `exit_code` is 1 when the
 /// optimisation did not converge or a staging problem has no solution.
 void register_optimize_command(CLI::App& app, int& exit_code);

@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   simspace::app::register_mission_commands(app, exit_code);
   simspace::app::register_optimize_command(app, exit_code);
   simspace::app::register_export_command(app);
+  simspace::app::register_report_command(app);
   if (const char* name = unknown_command(app, argc, argv)) {
     fmt::print(stderr, "simspace: error: unknown command '{}': expected one of {} (simspace --help)\n",
                std::string_view(name).substr(0, 80), command_names(app));
