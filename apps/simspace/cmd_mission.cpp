@@ -1,9 +1,7 @@
 /// `simspace run`, `simspace plan` and `simspace check`: a mission file from load to outputs.
 
 #include <fmt/core.h>
-#include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +10,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "progress_line.hpp"
 #include "simspace/core/constants.hpp"
 #include "simspace/core/error.hpp"
 #include "simspace/io/config_loader.hpp"
@@ -33,7 +32,8 @@ struct MissionOptions {
   int dof = 0;  // 0: as the file says
   std::string out_dir;
   bool quiet = false;
-  bool report = false;  ///< also write report.html into the output folder
+  bool report = false;    ///< also write report.html into the output folder
+  bool progress = false;  ///< a progress bar on stderr (a terminal, without -q)
 };
 
 /// The --set assignments of `o`, with --dof as one more.
@@ -46,31 +46,6 @@ std::vector<std::string> overrides_of(const MissionOptions& o) {
 std::shared_ptr<const sim::MissionConfig> load(const MissionOptions& o) {
   return io::load_mission(o.file, overrides_of(o));
 }
-
-/// A one-line progress display on stderr, redrawn at most ten times a second.
-class Progress {
- public:
-  explicit Progress(bool enabled) : enabled_(enabled) {}
-  void update(double t, const std::string& phase, const std::vector<double>& row) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_ < std::chrono::milliseconds(100)) return;
-    last_ = now;
-    static const std::size_t k_alt = sim::column_index("altitude");
-    static const std::size_t k_v = sim::column_index("v_inertial");
-    fmt::print(stderr, "\r  t = {:8.2f} s  {:<20.20}  altitude {:9.2f} km  speed {:8.1f} m/s ", t,
-               phase, row[k_alt] / 1000.0, row[k_v]);
-    drawn_ = true;
-  }
-  ~Progress() {
-    if (drawn_) fmt::print(stderr, "\r{:<80}\r", "");
-  }
-
- private:
-  bool enabled_;
-  bool drawn_ = false;
-  std::chrono::steady_clock::time_point last_{};
-};
 
 /// Says on stderr (also with -q) why a run did not complete; returns its exit status
 /// (docs/outputs.md, "Exit status").
@@ -166,12 +141,19 @@ int run(const MissionOptions& o) {
   const safety::RangeSafetyConfig& safety_config = build.range_safety;
   const std::filesystem::path dir = output_dir(o);
   io::prepare_output_dir(dir, "-o");
-  Progress progress(!o.quiet && isatty(fileno(stderr)) != 0);
+  ProgressLine progress(ProgressLine::wanted(o.progress, o.quiet));
   sim::RunOptions options;
+  const std::size_t k_alt = sim::column_index("altitude");
+  const std::size_t k_v = sim::column_index("v_inertial");
   options.progress = [&](double t, std::size_t phase, const std::vector<double>& row) {
-    progress.update(t, mission->phases.at(phase).name, row);
+    // The phases flown so far: how far the mission is, whatever its phases' lengths.
+    const double fraction = static_cast<double>(phase) / static_cast<double>(mission->phases.size());
+    progress.update(fraction, fmt::format("t {:7.1f} s {:<16.16} h {:7.1f} km v {:6.0f} m/s", t,
+                                          mission->phases.at(phase).name, row[k_alt] / 1000.0,
+                                          row[k_v]));
   };
   const io::MissionFlight flight = io::fly_mission(build, options);
+  progress.clear();
   const sim::RunResult& result = flight.result;
   const safety::RangeSafetyResult& rs = flight.safety;
   const io::OutputFiles files = io::write_run_outputs(
@@ -208,6 +190,8 @@ void register_mission_commands(CLI::App& app, int& exit_code) {
   add_common(run_cmd, *run_opts);
   run_cmd->add_option("-o,--output", run_opts->out_dir, "Output folder (default out/<mission>)");
   run_cmd->add_flag("-q,--quiet", run_opts->quiet, "Print nothing but errors");
+  run_cmd->add_flag("--progress", run_opts->progress,
+                    "A progress bar on stderr while flying (on a terminal, without -q)");
   run_cmd->add_flag("--report", run_opts->report,
                     "Also write report.html into the output folder (simspace report)");
   run_cmd->callback([run_opts, &exit_code] { exit_code = run(*run_opts); });

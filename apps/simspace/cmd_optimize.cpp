@@ -16,6 +16,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "progress_line.hpp"
 #include "simspace/core/error.hpp"
 #include "simspace/hste/sizing_study.hpp"
 #include "simspace/io/config_loader.hpp"
@@ -105,14 +106,23 @@ nlohmann::json solve_mission(const io::MissionProblem& mission, const OptimizeOp
                    : mission.options.method);
   }
   std::fflush(stdout);
+  ProgressLine bar(ProgressLine::wanted(true, o.quiet));
+  const double max_outer = mission.options.multipliers.max_outer;
+  bar.update(0.0, "first iteration", true);
   const trajopt::MissionNlpResult r = trajopt::solve_mission_nlp(
       mission.nlp, mission.options, [&](const trajopt::MissionIterate& it) {
         if (o.quiet) return;
+        bar.clear();
         // Line by line also into a file or a pipe (block-buffered by default): a solve that
         // is killed keeps its progress.
         fmt::print("{}\n", io::progress_line(mission, it));
         std::fflush(stdout);
+        bar.update(it.iteration / max_outer,
+                   fmt::format("outer iteration {} of at most {:.0f}, {} runs, violation {:.3g}",
+                               it.iteration, max_outer, it.simulations, it.point.max_violation),
+                   true);
       });
+  bar.clear();
   nlohmann::json j = io::write_mission_optimisation(mission, r, dir);
   if (!o.quiet) print_mission_result(r, j, dir);
   converged = r.converged;
