@@ -107,7 +107,13 @@ class Mission:
 
     @property
     def file(self):
+        """The mission file, as given to load."""
         return self._core.file
+
+    @property
+    def keys(self):
+        """The keys set or read so far, in that order."""
+        return self._core.keys
 
     def run(self, dof=None):
         """Flies the mission as `simspace run` does (with its range-safety pass) in `dof`

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <mutex>
 #include <utility>
 
 #include "simspace/io/config_loader.hpp"
@@ -37,6 +38,11 @@ void Mission::apply(std::vector<double> values) {
 }
 
 void Mission::set(const std::string& key, double value_si) {
+  const std::unique_lock lock(mutex_);
+  set_locked(key, value_si);
+}
+
+void Mission::set_locked(const std::string& key, double value_si) {
   const std::size_t i = handle(key);
   std::vector<double> values = values_;
   values[i] = value_si;
@@ -44,13 +50,23 @@ void Mission::set(const std::string& key, double value_si) {
 }
 
 void Mission::set(const std::string& key, std::string_view text) {
+  const std::unique_lock lock(mutex_);
   const std::size_t i = handle(key);
-  set(key, parameters_->value_si(i, text));
+  set_locked(key, parameters_->value_si(i, text));
 }
 
-double Mission::get(const std::string& key) { return values_[handle(key)]; }
+double Mission::get(const std::string& key) {
+  const std::unique_lock lock(mutex_);
+  return values_[handle(key)];
+}
+
+std::vector<std::string> Mission::keys() const {
+  const std::shared_lock lock(mutex_);
+  return keys_;
+}
 
 Flight Mission::run(int dof) const {
+  const std::shared_lock lock(mutex_);
   const io::MissionBuild& built = parameters_->build();
   const int built_dof = built.mission->simulation.dof == sim::Dof::six ? 6 : 3;
   if (dof == 0 || dof == built_dof) {

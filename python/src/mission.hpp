@@ -3,6 +3,7 @@
 /// (io::MissionParameters), flown as `simspace run` flies it (io::fly_mission).
 
 #include <memory>
+#include <shared_mutex>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,14 +34,17 @@ class Mission {
   /// The value of numeric key `key` now [SI].
   double get(const std::string& key);
   /// The keys set or read so far, in that order.
-  const std::vector<std::string>& keys() const noexcept { return keys_; }
+  std::vector<std::string> keys() const;
   const std::string& file() const noexcept { return file_; }
 
   /// Flies the mission with the values set, in `dof` degrees of freedom (3 or 6; 0: as the
-  /// file says). Touches no Python object: the caller may release the GIL.
+  /// file says). Touches no Python object: the caller may release the GIL. Flights of one
+  /// Mission may run at once in several threads; a set or get waits for them to end.
   Flight run(int dof) const;
 
  private:
+  /// set(key, value_si) with the lock held.
+  void set_locked(const std::string& key, double value_si);
   /// The index of `key` among the handles, resolving it (and building anew) when new.
   std::size_t handle(const std::string& key);
   /// Applies `values` (one per key); keeps the previous values when the mission rejects them.
@@ -50,6 +54,8 @@ class Mission {
   std::unique_ptr<io::MissionParameters> parameters_;
   std::vector<std::string> keys_;
   std::vector<double> values_;  ///< [SI], one per key
+  /// Shared by flights, exclusive for the changes of set and the handles get may add.
+  mutable std::shared_mutex mutex_;
 };
 
 }  // namespace simspace::python

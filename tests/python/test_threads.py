@@ -22,6 +22,24 @@ def test_two_threads_fly_at_once_and_each_equals_its_flight_alone(slv3):
         assert r.summary["final_orbit"] == alone
 
 
+def test_one_mission_flies_in_two_threads_at_once_while_a_third_sets_a_key(slv3):
+    m = simspace.Mission.load(slv3)
+    alone = m.run(dof=3).summary["final_orbit"]
+    results = []
+
+    def fly():
+        results.append(m.run(dof=3).summary["final_orbit"])
+
+    threads = [threading.Thread(target=fly) for _ in range(2)]
+    for t in threads:
+        t.start()
+    m.set("launch.azimuth", m.get("launch.azimuth"))  # waits for the flights, changes nothing
+    for t in threads:
+        t.join()
+    assert results == [alone, alone]
+    assert m.run(dof=3).summary["final_orbit"] == alone
+
+
 def test_python_runs_while_a_flight_is_in_the_air(slv3):
     # With the GIL held for the whole flight this thread could not count at all until the
     # flight returned; released, it counts through the flight.
