@@ -13,7 +13,9 @@ bool ProgressLine::wanted(bool asked, bool quiet) {
   return asked && !quiet && isatty(fileno(stderr)) != 0;
 }
 
-ProgressLine::~ProgressLine() { clear(); }
+ProgressLine::~ProgressLine() {
+  clear();
+}
 
 void ProgressLine::update(double fraction, const std::string& text, bool force) {
   if (!enabled_) return;

@@ -81,8 +81,8 @@ py::list events(const Flight& f) {
 }
 
 py::object summary(const Flight& f) {
-  return to_python(io::run_summary(*f.mission, f.flight.result,
-                                   f.range_safety ? &f.flight.safety : nullptr));
+  return to_python(
+      io::run_summary(*f.mission, f.flight.result, f.range_safety ? &f.flight.safety : nullptr));
 }
 
 }  // namespace

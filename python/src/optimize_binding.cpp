@@ -46,8 +46,9 @@ py::dict optimize(const std::string& file, const std::string& out_dir) {
   const std::filesystem::path problem_file(file);
   const io::ConfigNode root = io::load_config(problem_file);
   if (const io::ConfigNode* staging = root.find("staging")) {
-    throw InputError(staging->where(), "simspace.optimize solves a problem's mission part (level "
-                                       "2); a staging: section is solved by `simspace optimize`");
+    throw InputError(staging->where(),
+                     "simspace.optimize solves a problem's mission part (level "
+                     "2); a staging: section is solved by `simspace optimize`");
   }
   const std::shared_ptr<io::MissionProblem> problem = io::read_problem(root, problem_file, 2);
   root.require_all_used();

@@ -46,8 +46,8 @@ std::string report_html(const nlohmann::json& data) {
   html += a.uplot_css;
   html += a.page_css;
   html += "</style>\n</head>\n<body>\n<main id=\"report\"></main>\n";
-  html += "<script type=\"application/json\" id=\"simspace-data\">" + script_json(data) +
-          "</script>\n";
+  html +=
+      "<script type=\"application/json\" id=\"simspace-data\">" + script_json(data) + "</script>\n";
   html += "<script type=\"application/json\" id=\"simspace-land\">";
   html += a.land_topojson;
   html += "</script>\n";

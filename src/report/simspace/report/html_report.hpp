@@ -4,9 +4,8 @@
 /// trace and impacts on a world map, the final orbit, and an optimisation's convergence.
 
 #include <filesystem>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace simspace::report {
 

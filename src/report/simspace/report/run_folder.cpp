@@ -15,9 +15,19 @@ namespace simspace::report {
 namespace {
 
 /// The trajectory columns a report plots (docs/outputs.md names).
-constexpr std::array k_plotted = {"t",     "altitude",       "downrange",      "v_inertial",
-                                  "v_relative", "gamma_inertial", "gamma_relative", "qbar",
-                                  "axial_load_factor", "mass", "alpha", "alpha_total", "mach"};
+constexpr std::array k_plotted = {"t",
+                                  "altitude",
+                                  "downrange",
+                                  "v_inertial",
+                                  "v_relative",
+                                  "gamma_inertial",
+                                  "gamma_relative",
+                                  "qbar",
+                                  "axial_load_factor",
+                                  "mass",
+                                  "alpha",
+                                  "alpha_total",
+                                  "mach"};
 
 nlohmann::json read_json(const fs::path& file) {
   const std::string text = read_input_file(file, SourceLocation{file.string(), 0, ""});
@@ -40,7 +50,9 @@ std::vector<std::size_t> plotted_rows(const TextTable& t) {
   return rows;
 }
 
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
+nlohmann::json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nullptr;
+}
 
 nlohmann::json trajectory_json(const TextTable& t) {
   const std::vector<std::size_t> rows = plotted_rows(t);
@@ -79,8 +91,9 @@ nlohmann::json read_run_folder(const fs::path& dir) {
   const fs::path summary = dir / "summary.json";
   if (!fs::exists(trajectory) && !fs::exists(summary)) {
     throw InputError(SourceLocation{"<command line>", 0, "OUT_DIR"},
-                     dir.string() + " holds no trajectory.csv nor summary.json: the output "
-                                    "folder of `simspace run` or `simspace optimize` is expected");
+                     dir.string() +
+                         " holds no trajectory.csv nor summary.json: the output "
+                         "folder of `simspace run` or `simspace optimize` is expected");
   }
   nlohmann::json data = nlohmann::json::object();
   data["folder"] = dir.filename().string();
@@ -89,8 +102,8 @@ nlohmann::json read_run_folder(const fs::path& dir) {
   if (fs::exists(dir / "ground_track.geojson")) {
     data["ground_track"] = read_json(dir / "ground_track.geojson");
   }
-  for (const auto& [key, file] : {std::pair{"impacts", "impacts.csv"},
-                                  std::pair{"history", "history.csv"}}) {
+  for (const auto& [key, file] :
+       {std::pair{"impacts", "impacts.csv"}, std::pair{"history", "history.csv"}}) {
     if (const std::optional<TextTable> t = read_text_table_if_present(dir / file)) {
       nlohmann::json table = table_json(*t);
       for (const TextColumn& c : t->columns) table["order"].push_back(c.name);

@@ -4,7 +4,6 @@
 /// report shows.
 
 #include <filesystem>
-
 #include <nlohmann/json.hpp>
 
 namespace simspace::report {

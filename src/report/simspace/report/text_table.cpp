@@ -83,9 +83,9 @@ TextTable read_text_table(const std::filesystem::path& file) {
       continue;
     }
     if (cells.size() != table.columns.size()) {
-      throw InputError(SourceLocation{file.string(), line_no, ""},
-                       fmt::format("{} cells, the header has {}", cells.size(),
-                                   table.columns.size()));
+      throw InputError(
+          SourceLocation{file.string(), line_no, ""},
+          fmt::format("{} cells, the header has {}", cells.size(), table.columns.size()));
     }
     for (std::size_t k = 0; k < cells.size(); ++k) {
       TextColumn& c = table.columns[k];

@@ -13,10 +13,10 @@ namespace simspace::report {
 /// One column: its name and unit as the header writes them, and its cells.
 struct TextColumn {
   std::string name;
-  std::string unit;                 ///< "" when the header gives none
-  std::vector<double> numbers;      ///< each cell as a number; NaN for an empty or text cell
-  std::vector<std::string> texts;   ///< each cell's text (for the text columns)
-  bool numeric = true;              ///< false when some cell is text that is not a number
+  std::string unit;                ///< "" when the header gives none
+  std::vector<double> numbers;     ///< each cell as a number; NaN for an empty or text cell
+  std::vector<std::string> texts;  ///< each cell's text (for the text columns)
+  bool numeric = true;             ///< false when some cell is text that is not a number
 };
 
 /// A table of columns, all of the same length.
