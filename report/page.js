@@ -158,7 +158,8 @@
       else if (g.type === "MultiLineString") layers.iip.push(f);
       else if (g.type === "Point") layers.impact.push(f);
       else if (g.type === "Polygon") {
-        /* Outlines only: the fill of a spherical polygon depends on its winding. */
+        /* As rings, filled in the plane of the map: a spherical polygon's fill depends on its
+           winding, and RFC 7946's is the opposite of d3-geo's. */
         layers.zone.push({ type: "Feature", properties: f.properties,
                            geometry: { type: "MultiLineString", coordinates: g.coordinates } });
       }
