@@ -12,6 +12,7 @@ Values are SI (angles in radians) except in `summary`, which holds what summary.
 carrying .file, .line and .key. Flights and optimisations release the GIL.
 """
 
+import functools
 import os
 
 from ._simspace import Atmosphere, InputError, NumericalError, __version__
@@ -45,35 +46,21 @@ class RunResult:
 
     def __init__(self, flight):
         self._flight = flight
-        self._trajectory = None
-        self._summary = None
-        self._events = None
+        self.status = flight.status
+        self.message = flight.message
 
-    @property
-    def status(self):
-        return self._flight.status
-
-    @property
-    def message(self):
-        return self._flight.message
-
-    @property
+    # Converted on first use, then kept: a flight whose trajectory is not read costs no copy.
+    @functools.cached_property
     def trajectory(self):
-        if self._trajectory is None:
-            self._trajectory = Trajectory(*self._flight.trajectory_columns())
-        return self._trajectory
+        return Trajectory(*self._flight.trajectory_columns())
 
-    @property
+    @functools.cached_property
     def summary(self):
-        if self._summary is None:
-            self._summary = self._flight.summary()
-        return self._summary
+        return self._flight.summary()
 
-    @property
+    @functools.cached_property
     def events(self):
-        if self._events is None:
-            self._events = self._flight.events()
-        return self._events
+        return self._flight.events()
 
     def __repr__(self):
         return f"<simspace.RunResult {self.status}: {self.message}>"
