@@ -9,6 +9,16 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SIMSPACE_WERROR "Treat warnings as errors" ON)
 option(SIMSPACE_BUILD_TESTS "Build the unit and validation tests" ON)
 option(SIMSPACE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# The Python module needs pybind11 and an interpreter with numpy: Debian's /usr/bin/python3.
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+set(PYTHON_EXECUTABLE "${Python3_EXECUTABLE}")  # pybind11's own search of the interpreter
+find_package(pybind11 CONFIG QUIET)
+set(python_default OFF)
+if(pybind11_FOUND AND Python3_FOUND)
+  set(python_default ON)
+endif()
+option(SIMSPACE_BUILD_PYTHON "Build the Python module (pybind11)" ${python_default})
 option(SIMSPACE_BUILD_FUZZ "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 set(SIMSPACE_VALIDATION_DIR "${PROJECT_SOURCE_DIR}/../shared/validation"
     CACHE PATH "Reference data produced by others (NESC check-cases, US76 tables)")
@@ -24,6 +34,12 @@ include(cmake/simspace_layer.cmake)
 # run by ctest, fails on an include outside the list and on a link that no include uses).
 simspace_add_layer(core)
 simspace_link(core fmt::fmt)
+# The version, written once above, as simspace/core/version.hpp (generated, installed with core).
+set(SIMSPACE_GENERATED_DIR "${PROJECT_BINARY_DIR}/generated")
+configure_file(cmake/version.hpp.in "${SIMSPACE_GENERATED_DIR}/core/simspace/core/version.hpp" @ONLY)
+target_include_directories(simspace_core PUBLIC "$<BUILD_INTERFACE:${SIMSPACE_GENERATED_DIR}/core>")
+install(FILES "${SIMSPACE_GENERATED_DIR}/core/simspace/core/version.hpp"
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/simspace/core)
 simspace_add_layer(math DEPENDS core)
 simspace_link(math Eigen3::Eigen)
 simspace_add_layer(ode DEPENDS core math)
@@ -63,10 +79,18 @@ if(MPI_CXX_FOUND)
 endif()
 find_package(Threads REQUIRED)
 simspace_link(campaign Threads::Threads)
+# report.html from a run's output folder, its front-end libraries inlined at build time.
+simspace_add_layer(report DEPENDS core)
+simspace_link(report nlohmann_json::nlohmann_json)
+include(cmake/simspace_report_assets.cmake)
 
 simspace_write_layers("${PROJECT_BINARY_DIR}/simspace_layers.cmake")
+include(cmake/simspace_package.cmake)
 
 add_subdirectory(apps/simspace)
+if(SIMSPACE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(tools)
 
 if(SIMSPACE_BUILD_TESTS)

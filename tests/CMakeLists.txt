@@ -65,3 +65,44 @@ if(TARGET simspace)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.sh $<TARGET_FILE:simspace>)
   set_tests_properties(InputCorpus.EveryCaseExitsAsDocumentedAndNamesItsKey PROPERTIES TIMEOUT 900)
 endif()
+
+# The installed package: `cmake --install` into a fresh prefix, a project outside the tree
+# (tests/consumer/) built against it alone, flying the SLV-3 mission to orbit.
+add_test(NAME Package.AConsumerBuildsAgainstTheInstallAndFliesSlv3ToOrbit
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_test
+                 -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DMISSION=${PROJECT_SOURCE_DIR}/examples/slv3/mission.yaml
+                 -DCOMPILER=${CMAKE_CXX_COMPILER} "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+                 "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.cmake)
+set_tests_properties(Package.AConsumerBuildsAgainstTheInstallAndFliesSlv3ToOrbit PROPERTIES
+                     TIMEOUT 900 PASS_REGULAR_EXPRESSION "flight: ok")
+
+# The Python module's pytest files (tests/python/), one CTest test each, importing the module
+# from the build tree; the program's outputs are what they compare with.
+if(SIMSPACE_BUILD_PYTHON)
+  file(GLOB python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py")
+  foreach(test_file IN LISTS python_tests)
+    get_filename_component(stem "${test_file}" NAME_WE)
+    add_test(NAME Python.${stem}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider "${test_file}"
+             WORKING_DIRECTORY "${PROJECT_BINARY_DIR}")
+    set_tests_properties(Python.${stem} PROPERTIES TIMEOUT 600 LABELS python ENVIRONMENT
+      "PYTHONPATH=${SIMSPACE_PYTHON_DIR};SIMSPACE_SOURCE_DIR=${PROJECT_SOURCE_DIR};SIMSPACE_CLI=$<TARGET_FILE:simspace>;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()
+
+# The report in a real browser (Debian's chromium, headless, driven by playwright-core from
+# report/package-lock.json): no console error, every plot drawn, the map's paths present, and a
+# screenshot of the SLV-3 report saved as build/<preset>/report_test/report_slv3.png. Release
+# builds only (the sanitised and debug builds fly too slowly for a browser's patience).
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND TARGET simspace)
+  add_test(NAME Report.TheSlv3ReportOpensInChromiumWithEveryPlotAndTheMapDrawn
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.sh $<TARGET_FILE:simspace>
+                   ${PROJECT_SOURCE_DIR}/examples/slv3/mission.yaml
+                   ${PROJECT_BINARY_DIR}/report_test
+                   ${SIMSPACE_NPM_DIR}/node_modules/playwright-core)
+  set_tests_properties(Report.TheSlv3ReportOpensInChromiumWithEveryPlotAndTheMapDrawn PROPERTIES
+                       TIMEOUT 300 LABELS browser)
+endif()
