@@ -1,9 +1,9 @@
 # The Python module `simspace` (docs/python.md): the extension _simspace (pybind11) over the
-# io layer, and the package python/simspace/ around it, assembled in <build>/python/simspace/
+# io and campaign layers, and the package python/simspace/ around it, assembled in <build>/python/simspace/
 # so that PYTHONPATH=<build>/python imports it.
 file(GLOB python_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
 pybind11_add_module(_simspace MODULE ${python_srcs})
-target_link_libraries(_simspace PRIVATE simspace_io)
+target_link_libraries(_simspace PRIVATE simspace_io simspace_campaign)
 simspace_warnings(_simspace)
 set(SIMSPACE_PYTHON_DIR "${PROJECT_BINARY_DIR}/python" PARENT_SCOPE)
 set_target_properties(_simspace PROPERTIES LIBRARY_OUTPUT_DIRECTORY

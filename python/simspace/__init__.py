@@ -15,11 +15,14 @@ carrying .file, .line and .key. Flights and optimisations release the GIL.
 import functools
 import os
 
+import numpy as np
+
 from ._simspace import Atmosphere, InputError, NumericalError, __version__
 from . import _simspace
 
-__all__ = ["Atmosphere", "InputError", "Mission", "NumericalError", "OptimizationResult",
-           "RunResult", "Trajectory", "optimize", "__version__"]
+__all__ = ["Atmosphere", "InputError", "Mission", "MonteCarloResult", "NumericalError",
+           "OptimizationResult", "RunResult", "Trajectory", "montecarlo", "optimize",
+           "__version__"]
 
 
 class Trajectory(dict):
@@ -140,3 +143,51 @@ def optimize(problem, out_dir=None):
         out_dir = os.path.join("out", os.path.splitext(os.path.basename(problem))[0])
     out_dir = os.fspath(out_dir)
     return OptimizationResult(_simspace._optimize(problem, out_dir), out_dir)
+
+
+class MonteCarloResult:
+    """A flown campaign: `statistics` (dict: the content of statistics.json, per output its
+    mean, sd, min, max and percentiles, the limits' fractions and the ellipses), `flown` and
+    `resumed` (samples), `wall_time_s`, `paths` (the files written) and `out_dir`.
+    `samples()` reads samples.csv back as a dict of numpy arrays (by column)."""
+
+    def __init__(self, raw, out_dir):
+        self.statistics = raw["statistics"]
+        self.flown = raw["flown"]
+        self.resumed = raw["resumed"]
+        self.wall_time_s = raw["wall_time_s"]
+        self.paths = list(raw["paths"])
+        self.out_dir = out_dir
+
+    def samples(self):
+        """samples.csv as a dict: column name -> numpy array (numbers) or list (text)."""
+        import csv
+        with open(os.path.join(self.out_dir, "samples.csv"), newline="") as f:
+            rows = list(csv.reader(f))
+        header, body = rows[0], rows[1:]
+        out = {}
+        for k, name in enumerate(header):
+            column = [r[k] for r in body]
+            try:
+                out[name] = np.array([float(v) if v != "" else np.nan for v in column])
+            except ValueError:
+                out[name] = column
+        return out
+
+    def __repr__(self):
+        return f"<simspace.MonteCarloResult {self.flown} samples flown in {self.out_dir}>"
+
+
+def montecarlo(campaign, out_dir=None, samples=None, seed=None, threads=0, resume=False):
+    """Flies the campaign file `campaign` (docs/montecarlo.md) on this process's threads
+    (`threads`, 0: all cores; the GIL is released meanwhile), as `simspace montecarlo` does,
+    writing samples.csv, statistics.json and the maps into `out_dir` (default
+    out/<campaign name>); `samples` and `seed` override the file. Returns a MonteCarloResult.
+    Same seed, same statistics on any thread count."""
+    campaign = os.fspath(campaign)
+    if out_dir is None:
+        out_dir = os.path.join("out", os.path.splitext(os.path.basename(campaign))[0])
+    out_dir = os.fspath(out_dir)
+    raw = _simspace._montecarlo(campaign, out_dir, -1 if samples is None else int(samples),
+                                -1 if seed is None else int(seed), int(threads), bool(resume))
+    return MonteCarloResult(raw, out_dir)

@@ -15,5 +15,7 @@ void bind_mission(pybind11::module_& m);
 void bind_optimize(pybind11::module_& m);
 /// Atmosphere: a model by name, evaluated over an array of altitudes.
 void bind_atmosphere(pybind11::module_& m);
+/// _montecarlo: a campaign file flown on this process's threads, its outputs written.
+void bind_montecarlo(pybind11::module_& m);
 
 }  // namespace simspace::python

@@ -12,4 +12,5 @@ PYBIND11_MODULE(_simspace, m) {
   simspace::python::bind_mission(m);
   simspace::python::bind_optimize(m);
   simspace::python::bind_atmosphere(m);
+  simspace::python::bind_montecarlo(m);
 }
