@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <tuple>
 #include <utility>
 
 #include <Eigen/Dense>
@@ -217,20 +216,24 @@ PoweredState ExplicitGuidance::predict(const PoweredState& now, const BurnModel&
 
 namespace {
 
-/// Speed and flight-path angle of the target at radius r: the state target's own; on an
-/// orbit target, the orbit's at r clamped into [perigee, apogee] (ascending branch); on an
-/// apsis target, at r itself with gamma = 0.
-std::pair<double, double> state_near(const InsertionTarget& tg, double r_m) {
-  if (tg.kind == InsertionTarget::Kind::state) return {tg.speed_m_s, tg.flight_path_rad};
+/// The target's state nearest radius r: the radius it passes (r clamped into [perigee,
+/// apogee] on an orbit target; r itself otherwise), its speed and flight-path angle there
+/// (a state target's own; the orbit's on its ascending branch; gamma = 0 on an apsis target).
+struct NearState {
+  double radius_m, speed_m_s, flight_path_rad;
+};
+
+NearState state_near(const InsertionTarget& tg, double r_m) {
+  if (tg.kind == InsertionTarget::Kind::state) return {r_m, tg.speed_m_s, tg.flight_path_rad};
   const double a = -tg.mu_m3_s2 / (2.0 * tg.energy_j_kg);
   if (tg.kind == InsertionTarget::Kind::apsis) {
-    return {std::sqrt(tg.mu_m3_s2 * std::max(2.0 / r_m - 1.0 / a, 0.0)), 0.0};
+    return {r_m, std::sqrt(tg.mu_m3_s2 * std::max(2.0 / r_m - 1.0 / a, 0.0)), 0.0};
   }
   const double h = tg.angular_momentum_m2_s;
   const double e = std::sqrt(std::max(0.0, 1.0 - h * h / (tg.mu_m3_s2 * a)));
   const double r = std::clamp(r_m, a * (1.0 - e), a * (1.0 + e));
   const double v = std::sqrt(tg.mu_m3_s2 * (2.0 / r - 1.0 / a));
-  return {v, std::acos(std::clamp(h / (r * v), -1.0, 1.0))};
+  return {r, v, std::acos(std::clamp(h / (r * v), -1.0, 1.0))};
 }
 
 /// The first guess: thrust along the velocity still to be gained, gravity's share included,
@@ -239,8 +242,9 @@ Vec7 first_guess(const InsertionTarget& tg, const VerticalReference& ref, const 
                  const PoweredState& now, const BurnModel& burn) {
   const Vec3 up = ref.up_at(now.r_m);
   const Vec3 downrange = tg.plane_normal.cross(up).normalized();
-  const auto [speed, gamma] = state_near(tg, now.r_m.norm());
-  const Vec3 v_target = speed * (std::cos(gamma) * downrange + std::sin(gamma) * up);
+  const NearState near = state_near(tg, now.r_m.norm());
+  const Vec3 v_target = near.speed_m_s * (std::cos(near.flight_path_rad) * downrange +
+                                          std::sin(near.flight_path_rad) * up);
   // Gravity less the centrifugal relief of the horizontal speed (radial reference).
   Vec3 g_net = g.acceleration(now.r_m);
   if (ref.kind == VerticalReference::Kind::radial) {
@@ -263,7 +267,7 @@ Vec7 first_guess(const InsertionTarget& tg, const VerticalReference& ref, const 
 }
 
 /// What residual k of the insertion equations is, for messages.
-const char* residual_name(InsertionTarget::Kind kind, VerticalReference::Kind ref, int k) {
+const char* residual_name(InsertionTarget::Kind kind, int k) {
   using K = InsertionTarget::Kind;
   static constexpr std::array<const char*, 7> state{
       "altitude",        "speed",         "flight-path angle", "plane (position)",
@@ -272,7 +276,6 @@ const char* residual_name(InsertionTarget::Kind kind, VerticalReference::Kind re
       "energy",         "angular momentum", "plane (position)", "plane (velocity)",
       "transversality along the orbit", "transversality about the orbit normal",
       "primer normalisation"};
-  (void)ref;
   if (kind == K::state) return state.at(static_cast<std::size_t>(k));
   if (kind == K::apsis && k == 1) return "apsis condition (r . v = 0)";
   if (kind == K::apsis && k == 4) return "transversality along the apsis radius";
@@ -365,15 +368,10 @@ ExplicitSolution ExplicitGuidance::solve(const PoweredState& now, const BurnMode
   const double r_a = target_.kind == InsertionTarget::Kind::apsis
                          ? -target_.mu_m3_s2 / (2.0 * target_.energy_j_kg)
                          : now.r_m.norm();
-  std::tie(fixed.speed_m_s, fixed.flight_path_rad) = state_near(target_, r_a);
-  const double a = -target_.mu_m3_s2 / (2.0 * target_.energy_j_kg);
-  const double e = target_.kind == InsertionTarget::Kind::apsis
-                       ? 0.0
-                       : std::sqrt(std::max(0.0, 1.0 - target_.angular_momentum_m2_s *
-                                                          target_.angular_momentum_m2_s /
-                                                          (target_.mu_m3_s2 * a)));
-  fixed.altitude_m = reference_.altitude_m(now.r_m.normalized() *
-                                           std::clamp(r_a, a * (1.0 - e), a * (1.0 + e)));
+  const NearState near = state_near(target_, r_a);
+  fixed.speed_m_s = near.speed_m_s;
+  fixed.flight_path_rad = near.flight_path_rad;
+  fixed.altitude_m = reference_.altitude_m(now.r_m.normalized() * near.radius_m);
   const ExplicitGuidance stepping_stone(fixed, reference_, gravity_, options_);
   const ExplicitSolution first = stepping_stone.solve(now, burn);
   if (!first.converged) return out;
@@ -419,7 +417,7 @@ ExplicitSolution ExplicitGuidance::solve_from(const PoweredState& now, const Bur
     e.cwiseAbs().maxCoeff(&worst);
     out.message = fmt::format("no solution after {} iterations: the {} misses by {:.3g} {} "
                               "(t_go {:.3f} s)",
-                              out.iterations, residual_name(target_.kind, reference_.kind, worst),
+                              out.iterations, residual_name(target_.kind, worst),
                               e[worst] * residual_unit(target_.kind, worst).first,
                               residual_unit(target_.kind, worst).second, out.t_go_s);
   } else if (out.t_go_s > burn.max_burn_s) {

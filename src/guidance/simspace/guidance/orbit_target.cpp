@@ -11,13 +11,22 @@
 
 namespace simspace::guidance {
 
-InsertionTarget insertion_on_orbit(double rp_m, double ra_m, double r_m, double mu_m3_s2) {
-  // A relative slack of 1e-12 lets r = rp or r = ra through their own rounding.
-  const double slack = 1e-12 * ra_m;
+namespace {
+
+/// InputError ("target") unless 0 < rp <= ra.
+void require_apsides(double rp_m, double ra_m) {
   if (!(rp_m > 0.0) || !(ra_m >= rp_m)) {
     throw InputError("target", fmt::format("the apogee radius {:.1f} m must not be below the "
                                            "perigee radius {:.1f} m", ra_m, rp_m));
   }
+}
+
+}  // namespace
+
+InsertionTarget insertion_on_orbit(double rp_m, double ra_m, double r_m, double mu_m3_s2) {
+  // A relative slack of 1e-12 lets r = rp or r = ra through their own rounding.
+  const double slack = 1e-12 * ra_m;
+  require_apsides(rp_m, ra_m);
   if (r_m < rp_m - slack || r_m > ra_m + slack) {
     throw InputError("target.insertion_altitude",
                      fmt::format("the insertion radius {:.1f} m lies outside the orbit's "
@@ -34,10 +43,7 @@ InsertionTarget insertion_on_orbit(double rp_m, double ra_m, double r_m, double 
 }
 
 InsertionTarget orbit_target(double rp_m, double ra_m, double mu_m3_s2) {
-  if (!(rp_m > 0.0) || !(ra_m >= rp_m)) {
-    throw InputError("target", fmt::format("the apogee radius {:.1f} m must not be below the "
-                                           "perigee radius {:.1f} m", ra_m, rp_m));
-  }
+  require_apsides(rp_m, ra_m);
   InsertionTarget t;
   t.mu_m3_s2 = mu_m3_s2;
   t.energy_j_kg = -mu_m3_s2 / (rp_m + ra_m);
