@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "simspace/core/constants.hpp"
+#include "simspace/core/error.hpp"
 #include "simspace/io/mission_loader.hpp"
 #include "simspace/sim/run.hpp"
 #include "simspace/sim/trajectory.hpp"
@@ -168,6 +169,58 @@ TEST(ExplicitGuidanceFlight, TwoBurnsToSevenHundredKilometres) {
     ASSERT_EQ(cutoffs(r).size(), 2u) << dof;
     expect_orbit(orbit_of(r.events.back()), {700.0, 700.0, 35.0}, k_dispersed_km,
                  std::string(dof) + " to 700 km");
+  }
+}
+
+/// The final mass of a run [kg] (the last event's sample).
+double final_mass_kg(const sim::RunResult& r) {
+  return r.events.back().sample.at(sim::column_index("mass"));
+}
+
+TEST(ExplicitGuidanceFlight, GuidedFromTheCoreAcrossTheStagingReachesTheOrbit) {
+  // mission_guided_across.yaml engages the guidance in the core's burn above 120 km, looking
+  // across the separation coast to the second stage's first burn (explicit.through). Its
+  // steering of the core is the guidance's, not the open-loop pitch rate's, so the second
+  // stage arrives with more propellant left: measured +163 kg in 3-DOF and +154 kg in
+  // 6-DOF (5062.4 / 4899.6 kg and 5076.7 / 4922.8 kg). Required: at least 100 kg more, the
+  // orbit as closely as with the second stage guided alone, and with the thrust of every
+  // motor dispersed by 3 % within 2 km.
+  constexpr double k_min_gain_kg = 100.0;
+  for (const char* dof : {"simulation.dof=3", "simulation.dof=6"}) {
+    const sim::RunResult across = fly("mission_guided_across.yaml", {dof});
+    ASSERT_EQ(across.reason, sim::StopReason::completed) << dof << ": " << across.message;
+    ASSERT_EQ(cutoffs(across).size(), 2u) << dof;
+    expect_orbit(orbit_of(across.events.back()), k_target, k_nominal_km,
+                 std::string(dof) + " guided from the core");
+    const sim::RunResult stage2_only = fly("mission_guided.yaml", {dof});
+    EXPECT_GT(final_mass_kg(across), final_mass_kg(stage2_only) + k_min_gain_kg) << dof;
+    std::printf("%s: final mass %.1f kg guided from the core, %.1f kg from the second stage\n",
+                dof, final_mass_kg(across), final_mass_kg(stage2_only));
+  }
+  for (double k : {0.97, 1.03}) {
+    const std::string label = "3-DOF guided from the core, thrust x " + std::to_string(k);
+    const sim::RunResult r =
+        fly("mission_guided_across.yaml", with_thrust_scale({"simulation.dof=3"}, k));
+    ASSERT_EQ(r.reason, sim::StopReason::completed) << label << ": " << r.message;
+    expect_orbit(orbit_of(r.events.back()), k_target, k_dispersed_km, label);
+  }
+}
+
+TEST(ExplicitGuidanceFlight, ALookAcrossToAPhaseThatIsNotLaterIsRefusedAtLoad) {
+  const auto load = [](const std::string& through) {
+    const std::vector<std::string> set{"phases[core_guided].guidance.explicit.through=" + through};
+    return io::load_mission(testing::source_dir() / "examples/delta2/mission_guided_across.yaml",
+                            set);
+  };
+  EXPECT_NO_THROW(load("stage2_burn1"));
+  for (const char* bad : {"lift_off", "stage_separation", "no_such_phase"}) {
+    try {
+      load(bad);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("through"), std::string::npos) << e.what();
+      std::printf("through: %s -> %s\n", bad, e.what());
+    }
   }
 }
 

@@ -38,13 +38,52 @@ hste::HsteVehicle two_stage() {
   return {{s1, s2}, 1000.0};
 }
 
+/// Three stages: the HSTE's linear tangent law runs from the first stage's burnout through
+/// stage 2, its 700 kg structure drop and stage 3.
+hste::HsteVehicle three_stage() {
+  hste::HsteVehicle v = two_stage();
+  hste::HsteStage s2 = v.stages[1];
+  s2.propellant_kg = 6000.0;
+  s2.structure_kg = 700.0;
+  s2.mass_flow_kg_s = 40.0;
+  s2.isp_vac_s = 330.0;
+  s2.isp_sl_s = 290.0;
+  hste::HsteStage s3 = s2;
+  s3.propellant_kg = 2500.0;
+  s3.structure_kg = 300.0;
+  s3.mass_flow_kg_s = 12.0;
+  s3.isp_vac_s = 345.0;
+  s3.isp_sl_s = 300.0;
+  v.stages[1] = s2;
+  v.stages.push_back(s3);
+  return v;
+}
+
 struct KnownAnswer {
   hste::HsteNewtonResult hste;
+  guidance::BurnModel burn;
   guidance::ExplicitSolution guided;
-  double burn_time_s = 0.0;  ///< the HSTE's: P_n m_p / mdot
+  double burn_time_s = 0.0;  ///< the HSTE's last stage: P_n m_p / mdot
 };
 
-KnownAnswer solve_both(const hste::HsteTarget& target) {
+/// The burns of the HSTE's upper stages as the guidance predicts them: stage 2 now, each
+/// stage above as a later burn after the structure of the one below is dropped.
+guidance::BurnModel burns_of(const hste::HsteVehicle& vehicle) {
+  const auto thrust_N = [](const hste::HsteStage& s) {
+    return s.mass_flow_kg_s * constants::k_g0_m_s2 * s.isp_vac_s;
+  };
+  const hste::HsteStage& s2 = vehicle.stages[1];
+  guidance::BurnModel burn{thrust_N(s2), s2.mass_flow_kg_s, s2.propellant_kg / s2.mass_flow_kg_s,
+                           {}};
+  for (std::size_t k = 2; k < vehicle.stages.size(); ++k) {
+    const hste::HsteStage& s = vehicle.stages[k];
+    burn.later.push_back({0.0, vehicle.stages[k - 1].structure_kg, thrust_N(s), s.mass_flow_kg_s,
+                          s.propellant_kg / s.mass_flow_kg_s});
+  }
+  return burn;
+}
+
+KnownAnswer solve_both(const hste::HsteVehicle& vehicle, const hste::HsteTarget& target) {
   hste::HsteEarth flat;
   flat.flat = true;
   hste::HsteProfile profile;
@@ -52,7 +91,6 @@ KnownAnswer solve_both(const hste::HsteTarget& target) {
   profile.pitch_over_s = 10.0;
   profile.pitch_over_alpha_rad = 2.0 * k_deg;
   profile.add_earth_rotation = false;
-  const hste::HsteVehicle vehicle = two_stage();
   const hste::HsteModel model(vehicle, flat, profile, nullptr);
   hste::HsteNewtonOptions tight;
   tight.speed_tol_m_s = 1e-6;
@@ -60,9 +98,9 @@ KnownAnswer solve_both(const hste::HsteTarget& target) {
   tight.flight_path_tol_rad = 1e-10;
   KnownAnswer out;
   out.hste = hste::solve_end_conditions(model, target, tight);
-  const hste::HsteStage& s2 = vehicle.stages[1];
-  out.burn_time_s = out.hste.controls.last_stage_propellant_fraction * s2.propellant_kg /
-                    s2.mass_flow_kg_s;
+  const hste::HsteStage& last = vehicle.stages.back();
+  out.burn_time_s = out.hste.controls.last_stage_propellant_fraction * last.propellant_kg /
+                    last.mass_flow_kg_s;
 
   // The same start in 3-D: x downrange, z up, the flight in the x-z plane (normal +y).
   const hste::HsteState& s = out.hste.flight.steering_start;
@@ -71,10 +109,7 @@ KnownAnswer solve_both(const hste::HsteTarget& target) {
   now.r_m = Vec3(s.downrange_m, 0.0, s.altitude_m);
   now.v_m_s = s.speed_m_s * Vec3(std::cos(s.flight_path_rad), 0.0, std::sin(s.flight_path_rad));
   now.mass_kg = s.mass_kg;
-  guidance::BurnModel burn;
-  burn.mass_flow_kg_s = s2.mass_flow_kg_s;
-  burn.thrust_N = s2.mass_flow_kg_s * constants::k_g0_m_s2 * s2.isp_vac_s;
-  burn.max_burn_s = s2.propellant_kg / s2.mass_flow_kg_s;
+  out.burn = burns_of(vehicle);
   guidance::VerticalReference reference;
   reference.kind = guidance::VerticalReference::Kind::flat;
   guidance::InsertionTarget insertion;
@@ -89,13 +124,13 @@ KnownAnswer solve_both(const hste::HsteTarget& target) {
   const guidance::ExplicitGuidance solver(
       insertion, reference,
       std::make_shared<env::ConstantGravity>(Vec3(0.0, 0.0, -constants::k_g0_m_s2)), options);
-  out.guided = solver.solve(now, burn);
+  out.guided = solver.solve(now, out.burn);
   return out;
 }
 
 TEST(ExplicitGuidanceKnownAnswer, FlatEarthVacuumReproducesTheHsteLinearTangentSolution) {
   const hste::HsteTarget target{5200.0, 180.0e3, 0.0};
-  const KnownAnswer k = solve_both(target);
+  const KnownAnswer k = solve_both(two_stage(), target);
   ASSERT_TRUE(k.hste.converged) << k.hste.message;
   ASSERT_TRUE(k.guided.converged) << k.guided.message;
   const flow::SteeringProgram& p = k.guided.program;
@@ -114,7 +149,7 @@ TEST(ExplicitGuidanceKnownAnswer, FlatEarthVacuumReproducesTheHsteLinearTangentS
 
 TEST(ExplicitGuidanceKnownAnswer, AClimbingInsertionAgreesToo) {
   // A non-zero flight-path angle at cut-off: the law is still linear tangent.
-  const KnownAnswer k = solve_both({4800.0, 160.0e3, 2.0 * k_deg});
+  const KnownAnswer k = solve_both(two_stage(), {4800.0, 160.0e3, 2.0 * k_deg});
   ASSERT_TRUE(k.hste.converged) << k.hste.message;
   ASSERT_TRUE(k.guided.converged) << k.guided.message;
   const flow::SteeringProgram& p = k.guided.program;
@@ -123,6 +158,28 @@ TEST(ExplicitGuidanceKnownAnswer, AClimbingInsertionAgreesToo) {
   EXPECT_NEAR(p.lambda.z() / p.lambda.x(), k.hste.controls.tan_a,
               k_relative_tol * std::abs(k.hste.controls.tan_a));
   EXPECT_NEAR(k.guided.t_go_s, k.burn_time_s, k_relative_tol * k.burn_time_s);
+}
+
+TEST(ExplicitGuidanceKnownAnswer, AcrossAStagingTheLawIsTheHstesLinearTangentToo) {
+  // The primer of a uniform field is linear in time across the staging (the costates do not
+  // jump where the mass does), so the guidance, started at the same point with stage 2's burn
+  // and stage 3 as a later burn (multi-stage guidance), must find the HSTE's A, B and
+  // stage-3 burn time.
+  const KnownAnswer k = solve_both(three_stage(), {5600.0, 200.0e3, 0.0});
+  ASSERT_TRUE(k.hste.converged) << k.hste.message;
+  ASSERT_TRUE(k.guided.converged) << k.guided.message;
+  ASSERT_GT(k.hste.controls.last_stage_propellant_fraction, 0.0);
+  ASSERT_LT(k.hste.controls.last_stage_propellant_fraction, 1.0);
+  const flow::SteeringProgram& p = k.guided.program;
+  const double a = p.lambda.z() / p.lambda.x();
+  const double b = -p.lambda_dot_per_s.z() / p.lambda.x();
+  const double stage3_burn_s = k.guided.t_go_s - k.burn.fixed_s();
+  EXPECT_NEAR(a, k.hste.controls.tan_a, k_relative_tol * std::abs(k.hste.controls.tan_a));
+  EXPECT_NEAR(b, k.hste.controls.b_per_s, k_relative_tol * std::abs(k.hste.controls.b_per_s));
+  EXPECT_NEAR(stage3_burn_s, k.burn_time_s, k_relative_tol * k.burn_time_s);
+  std::printf("three stages: A %.12f / %.12f, B %.12e / %.12e 1/s, stage-3 burn %.9f / %.9f s\n",
+              k.hste.controls.tan_a, a, k.hste.controls.b_per_s, b, k.burn_time_s,
+              stage3_burn_s);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include <Eigen/Dense>
@@ -30,6 +31,7 @@ constexpr double k_unit_plane_m = 1.0;
 constexpr double k_jacobian_step = 1e-7;
 /// The predictor flies at most this fraction of the time to empty m / mdot (a finite mass).
 constexpr double k_max_mass_fraction_burnt = 0.999;
+constexpr double k_inf = std::numeric_limits<double>::infinity();
 
 flow::SteeringProgram program_of(const Vec7& z, double t_s) {
   flow::SteeringProgram p;
@@ -185,33 +187,114 @@ ExplicitGuidance::ExplicitGuidance(InsertionTarget target, VerticalReference ref
   }
 }
 
+double BurnModel::fixed_s() const {
+  if (later.empty()) return 0.0;
+  double t = max_burn_s;
+  for (std::size_t k = 0; k < later.size(); ++k) {
+    t += later[k].coast_s + (k + 1 < later.size() ? later[k].max_burn_s : 0.0);
+  }
+  return t;
+}
+
+double BurnModel::longest_s() const {
+  return later.empty() ? max_burn_s : fixed_s() + later.back().max_burn_s;
+}
+
+double BurnModel::free_burn_mass_kg(double mass_kg) const {
+  if (later.empty()) return mass_kg;
+  double m = mass_kg - mass_flow_kg_s * max_burn_s;
+  for (std::size_t k = 0; k < later.size(); ++k) {
+    m -= later[k].dropped_kg;
+    if (k + 1 < later.size()) m -= later[k].mass_flow_kg_s * later[k].max_burn_s;
+  }
+  return m;
+}
+
+namespace {
+
+/// One arc of a prediction: constant thrust and mass flow (zero for a coast) from `mass_kg`.
+struct Arc {
+  double duration_s, thrust_N, mass_flow_kg_s, mass_kg;
+  int steps;
+};
+
+int steps_over(double duration_s, double step_s) {
+  return std::max(1, static_cast<int>(std::ceil(duration_s / step_s)));
+}
+
+/// The arcs of a burn of t_go from `mass_kg`: the current burn, then each later coast and
+/// burn, cut at t_go (a t_go shorter than fixed_s() ends inside an earlier arc).
+std::vector<Arc> arcs_of(const BurnModel& burn, double mass_kg, double t_go_s, int free_steps,
+                         double step_s) {
+  if (burn.later.empty()) {
+    return {{t_go_s, burn.thrust_N, burn.mass_flow_kg_s, mass_kg, free_steps}};
+  }
+  std::vector<Arc> arcs{{burn.max_burn_s, burn.thrust_N, burn.mass_flow_kg_s, mass_kg, 0}};
+  double m = mass_kg - burn.mass_flow_kg_s * burn.max_burn_s;
+  for (std::size_t k = 0; k < burn.later.size(); ++k) {
+    const LaterBurn& b = burn.later[k];
+    if (b.coast_s > 0.0) arcs.push_back({b.coast_s, 0.0, 0.0, m, 0});
+    m -= b.dropped_kg;
+    const bool last = k + 1 == burn.later.size();
+    arcs.push_back({last ? t_go_s - burn.fixed_s() : b.max_burn_s, b.thrust_N, b.mass_flow_kg_s,
+                    m, last ? free_steps : 0});
+    m -= b.mass_flow_kg_s * b.max_burn_s;
+  }
+  // Cut at t_go; the arcs before the free one keep the step count of their whole duration,
+  // which does not change within a solve.
+  double t = 0.0;
+  std::vector<Arc> cut;
+  for (Arc a : arcs) {
+    if (a.steps == 0) a.steps = steps_over(a.duration_s, step_s);
+    a.duration_s = std::min(a.duration_s, t_go_s - t);
+    if (a.duration_s <= 0.0) break;
+    t += a.duration_s;
+    cut.push_back(a);
+  }
+  return cut;
+}
+
+}  // namespace
+
+int ExplicitGuidance::free_burn_steps(const BurnModel& burn, double t_go_s) const {
+  return std::max(4, static_cast<int>(std::ceil((t_go_s - burn.fixed_s()) /
+                                                options_.predictor_step_s)));
+}
+
 PoweredState ExplicitGuidance::predict(const PoweredState& now, const BurnModel& burn,
                                        const flow::SteeringProgram& program, double t_go_s,
                                        int steps) const {
-  const double h = t_go_s / steps;
-  const auto accel = [&](double tau, const Vec3& r) {
-    const double m = now.mass_kg - burn.mass_flow_kg_s * tau;
-    return Vec3(gravity_->acceleration(r) +
-                program.direction(now.t_s + tau) * (burn.thrust_N / m));
-  };
   Vec3 r = now.r_m;
   Vec3 v = now.v_m_s;
-  for (int k = 0; k < steps; ++k) {
-    const double tau = k * h;
-    const Vec3 a1 = accel(tau, r);
-    const Vec3 r2 = r + 0.5 * h * v;
-    const Vec3 v2 = v + 0.5 * h * a1;
-    const Vec3 a2 = accel(tau + 0.5 * h, r2);
-    const Vec3 r3 = r + 0.5 * h * v2;
-    const Vec3 v3 = v + 0.5 * h * a2;
-    const Vec3 a3 = accel(tau + 0.5 * h, r3);
-    const Vec3 r4 = r + h * v3;
-    const Vec3 v4 = v + h * a3;
-    const Vec3 a4 = accel(tau + h, r4);
-    r += h / 6.0 * (v + 2.0 * v2 + 2.0 * v3 + v4);
-    v += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+  double t_start = now.t_s;
+  double mass_end_kg = now.mass_kg;
+  for (const Arc& arc : arcs_of(burn, now.mass_kg, t_go_s, steps, options_.predictor_step_s)) {
+    const auto accel = [&](double tau, const Vec3& r_m) {
+      const Vec3 g = gravity_->acceleration(r_m);
+      if (arc.thrust_N == 0.0) return g;
+      const double m = arc.mass_kg - arc.mass_flow_kg_s * tau;
+      return Vec3(g + program.direction(t_start + tau) * (arc.thrust_N / m));
+    };
+    const double h = arc.duration_s / arc.steps;
+    for (int k = 0; k < arc.steps; ++k) {
+      const double tau = k * h;
+      const Vec3 a1 = accel(tau, r);
+      const Vec3 r2 = r + 0.5 * h * v;
+      const Vec3 v2 = v + 0.5 * h * a1;
+      const Vec3 a2 = accel(tau + 0.5 * h, r2);
+      const Vec3 r3 = r + 0.5 * h * v2;
+      const Vec3 v3 = v + 0.5 * h * a2;
+      const Vec3 a3 = accel(tau + 0.5 * h, r3);
+      const Vec3 r4 = r + h * v3;
+      const Vec3 v4 = v + h * a3;
+      const Vec3 a4 = accel(tau + h, r4);
+      r += h / 6.0 * (v + 2.0 * v2 + 2.0 * v3 + v4);
+      v += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+    }
+    t_start += arc.duration_s;
+    mass_end_kg = arc.mass_kg - arc.mass_flow_kg_s * arc.duration_s;
   }
-  return {now.t_s + t_go_s, r, v, now.mass_kg - burn.mass_flow_kg_s * t_go_s};
+  return {now.t_s + t_go_s, r, v, mass_end_kg};
 }
 
 namespace {
@@ -236,6 +319,31 @@ NearState state_near(const InsertionTarget& tg, double r_m) {
   return {r, v, std::acos(std::clamp(h / (r * v), -1.0, 1.0))};
 }
 
+/// The time to gain `dv_m_s` by the rocket equation, burn after burn from `mass_kg` (each
+/// burn but the free one to its fixed duration, with the coasts between).
+double rocket_time_s(const BurnModel& burn, double mass_kg, double dv_m_s) {
+  double t = 0.0;
+  double m = mass_kg;
+  for (std::size_t k = 0; k <= burn.later.size(); ++k) {
+    const bool current = k == 0;
+    const double thrust = current ? burn.thrust_N : burn.later[k - 1].thrust_N;
+    const double flow = current ? burn.mass_flow_kg_s : burn.later[k - 1].mass_flow_kg_s;
+    const double duration = current ? burn.max_burn_s : burn.later[k - 1].max_burn_s;
+    if (!current) {
+      t += burn.later[k - 1].coast_s;
+      m -= burn.later[k - 1].dropped_kg;
+    }
+    const double ve = thrust / flow;
+    const bool free = k == burn.later.size();
+    const double dv_full = free ? k_inf : ve * std::log(m / (m - flow * duration));
+    if (dv_m_s <= dv_full) return t + m / flow * (1.0 - std::exp(-dv_m_s / ve));
+    dv_m_s -= dv_full;
+    t += duration;
+    m -= flow * duration;
+  }
+  return t;
+}
+
 /// The first guess: thrust along the velocity still to be gained, gravity's share included,
 /// for the rocket-equation time of that velocity (two passes).
 Vec7 first_guess(const InsertionTarget& tg, const VerticalReference& ref, const env::Gravity& g,
@@ -251,13 +359,11 @@ Vec7 first_guess(const InsertionTarget& tg, const VerticalReference& ref, const 
     const double v_h = std::max(v_target.dot(downrange), now.v_m_s.dot(downrange));
     g_net += up * (v_h * v_h / now.r_m.norm());
   }
-  const double ve = burn.thrust_N / burn.mass_flow_kg_s;
-  const double t_empty = now.mass_kg / burn.mass_flow_kg_s;
   double t_go = 0.0;
   Vec3 v_go = v_target - now.v_m_s;
   for (int pass = 0; pass < 2; ++pass) {
     v_go = v_target - now.v_m_s - g_net * t_go;
-    t_go = t_empty * (1.0 - std::exp(-v_go.norm() / ve));
+    t_go = rocket_time_s(burn, now.mass_kg, v_go.norm());
   }
   Vec7 z;
   z.head<3>() = v_go.normalized();
@@ -386,10 +492,11 @@ ExplicitSolution ExplicitGuidance::solve_from(const PoweredState& now, const Bur
   ExplicitSolution out;
   Vec7 z = z0;
   if (!(z[6] > 0.0)) z[6] = 1.0 / k_tau_s;
-  const double t_max_s = k_max_mass_fraction_burnt * now.mass_kg / burn.mass_flow_kg_s;
-  const auto steps_for = [&](double t_go_s) {
-    return std::max(4, static_cast<int>(std::ceil(t_go_s / options_.predictor_step_s)));
-  };
+  const double free_flow_kg_s =
+      burn.later.empty() ? burn.mass_flow_kg_s : burn.later.back().mass_flow_kg_s;
+  const double t_max_s = burn.fixed_s() + k_max_mass_fraction_burnt *
+                                              burn.free_burn_mass_kg(now.mass_kg) / free_flow_kg_s;
+  const auto steps_for = [&](double t_go_s) { return free_burn_steps(burn, t_go_s); };
   Problem problem{*this, now, burn, steps_for(z[6] * k_tau_s)};
   Vec7 e = problem.residual(z);
   for (int round = 0; round < 2; ++round) {
@@ -420,11 +527,17 @@ ExplicitSolution ExplicitGuidance::solve_from(const PoweredState& now, const Bur
                               out.iterations, residual_name(target_.kind, worst),
                               e[worst] * residual_unit(target_.kind, worst).first,
                               residual_unit(target_.kind, worst).second, out.t_go_s);
-  } else if (out.t_go_s > burn.max_burn_s) {
+  } else if (out.t_go_s > burn.longest_s()) {
     out.converged = false;
     out.message = fmt::format("the target needs a burn of {:.3f} s, more than the {:.3f} s "
                               "the propellant left allows",
-                              out.t_go_s, burn.max_burn_s);
+                              out.t_go_s, burn.longest_s());
+  } else if (out.t_go_s < burn.fixed_s()) {
+    out.converged = false;
+    out.message = fmt::format("the target is reached {:.3f} s from now, before the last "
+                              "stage's burn starts ({:.3f} s from now): the later stages are "
+                              "not needed",
+                              out.t_go_s, burn.fixed_s());
   }
   return out;
 }

@@ -35,6 +35,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "simspace/env/gravity.hpp"
 #include "simspace/flow/steering_program.hpp"
@@ -73,12 +74,35 @@ struct InsertionTarget {
   double mu_m3_s2 = 0.0;               ///< orbit, apsis: GM of the energy [m^3/s^2]
   Vec3 plane_normal = Vec3::UnitZ();   ///< unit normal of the target plane, along r x v
 };
+/// A burn of a later stage, which the guidance looks across to (multi-stage guidance,
+/// docs/guidance.md): after the burn before it has run its fixed duration, the vehicle coasts
+/// `coast_s`, drops `dropped_kg` (the spent stage) and burns on with these engines.
+struct LaterBurn {
+  double coast_s = 0.0;         ///< unpowered time before its ignition [s], >= 0
+  double dropped_kg = 0.0;      ///< mass jettisoned before its ignition [kg], >= 0
+  double thrust_N = 0.0;        ///< > 0
+  double mass_flow_kg_s = 0.0;  ///< > 0
+  /// Its duration [s] when another burn follows; the longest it may burn when it is the last.
+  double max_burn_s = 0.0;
+};
+
 /// What the burn's engines deliver, as the predictor flies it: constant vacuum thrust along
-/// the commanded direction and constant mass flow (liquid engines at full throttle).
+/// the commanded direction and constant mass flow (liquid engines at full throttle). Without
+/// later burns the current burn is the free one, cut off at t_go; with them the current burn
+/// and every later burn but the last run their max_burn_s, and the last burn is cut off at
+/// t_go (counted from now, across the burns and coasts before it).
 struct BurnModel {
   double thrust_N = 0.0;        ///< > 0
   double mass_flow_kg_s = 0.0;  ///< > 0
   double max_burn_s = 0.0;      ///< the burn the propellant left allows [s], > 0
+  std::vector<LaterBurn> later;  ///< the later stages' burns, in order
+
+  /// The time from now to the free burn's ignition [s]: 0 without later burns.
+  double fixed_s() const;
+  /// The longest time to go the propellant allows [s]: fixed_s() + the free burn's maximum.
+  double longest_s() const;
+  /// The mass at the free burn's ignition [kg], from `mass_kg` now.
+  double free_burn_mass_kg(double mass_kg) const;
 };
 
 /// The vehicle at a guidance cycle.
@@ -124,9 +148,14 @@ class ExplicitGuidance {
                          const ExplicitSolution* previous = nullptr) const;
 
   /// The state at the end of a burn of `t_go_s` from `now` under `program`, predicted with
-  /// `steps` RK4 steps (the solver's predictor, exposed for tests).
+  /// `steps` RK4 steps over the free burn (the solver's predictor, exposed for tests). Across
+  /// later burns the steps of each burn and coast end on its boundaries.
   PoweredState predict(const PoweredState& now, const BurnModel& burn,
                        const flow::SteeringProgram& program, double t_go_s, int steps) const;
+
+  /// The predictor's step count for the free burn of a solution with time to go `t_go_s`
+  /// (the burns before it take one step per predictor_step of their fixed durations).
+  int free_burn_steps(const BurnModel& burn, double t_go_s) const;
 
   const InsertionTarget& target() const noexcept { return target_; }
 

@@ -5,6 +5,7 @@
 /// conversions to the InsertionTarget the solver meets.
 
 #include <optional>
+#include <string>
 #include <utility>
 
 #include "simspace/env/gravity.hpp"
@@ -45,6 +46,11 @@ struct ExplicitGuidanceConfig {
   /// grows without bound as t_go -> 0) [s], >= 0.
   double freeze_s = 5.0;
   double roll_rad = 0.0;  ///< roll of the commanded attitude about the thrust direction
+  /// Multi-stage guidance: the name of a later phase, ending on the guidance's cut-off, to
+  /// which the guided flight goes on. The prediction then flies this phase's engines to their
+  /// end and each phase up to that one (coasts, jettisons, later stages' burns) before the
+  /// free burn. Empty: this phase's burn is the one the guidance cuts off.
+  std::string through_phase;
   ExplicitGuidanceOptions options;
 };
 

@@ -269,6 +269,10 @@ std::shared_ptr<const ExplicitGuidanceConfig> read_explicit_guidance(const Confi
   cfg->cycle_s = read_in_or(*p, "cycle", ranges::k_guidance_cycle, cfg->cycle_s);
   cfg->freeze_s = read_in_or(*p, "freeze", ranges::k_freeze_time, cfg->freeze_s);
   cfg->roll_rad = roll(*p);
+  if (const ConfigNode* through = p->find("through")) {
+    cfg->through_phase = through->as_string();
+    if (cfg->through_phase.empty()) fail_at(*through, "expected the name of a later phase");
+  }
   ExplicitGuidanceOptions& o = cfg->options;
   o.predictor_step_s = read_in_or(*p, "predictor_step", ranges::k_predictor_step,
                                   o.predictor_step_s);

@@ -433,12 +433,20 @@ void check_end_variables(const std::shared_ptr<sim::MissionConfig>& mission,
 /// element or the end condition.
 const ConfigNode& fault_node(const ConfigNode& phase, const PhaseContext& ctx,
                              const sim::SequenceFault& f) {
-  const bool is_end = f.key.rfind("end.", 0) == 0;
-  const ConfigNode* entry = phase_entry(phase, ctx, is_end ? "end" : f.key);
+  const std::size_t dot = f.key.find('.');
+  const ConfigNode* entry = phase_entry(phase, ctx, f.key.substr(0, dot));
   if (entry == nullptr) return phase;
-  if (is_end) {
-    const ConfigNode* kind = entry->find(std::string_view(f.key).substr(4));
-    return kind != nullptr ? *kind : *entry;
+  if (dot != std::string::npos) {
+    // "end.<kind>", "guidance.explicit.through": as deep as the path is written.
+    std::string_view rest = std::string_view(f.key).substr(dot + 1);
+    while (!rest.empty() && entry->is_map()) {
+      const std::size_t next = rest.find('.');
+      const ConfigNode* child = entry->find(rest.substr(0, next));
+      if (child == nullptr) break;
+      entry = child;
+      rest = next == std::string_view::npos ? std::string_view() : rest.substr(next + 1);
+    }
+    return *entry;
   }
   return entry->is_sequence() && f.item < entry->size() ? entry->element(f.item) : *entry;
 }

@@ -9,6 +9,7 @@
 #include "simspace/analysis/orbital_elements.hpp"
 #include "simspace/core/error.hpp"
 #include "simspace/guidance/orbit_target.hpp"
+#include "simspace/sim/burn_plan.hpp"
 
 namespace simspace::sim {
 namespace {
@@ -25,7 +26,12 @@ const guidance::ExplicitGuidanceConfig& config_of(const FlightModel& model, std:
 }  // namespace
 
 GuidanceCycle::GuidanceCycle(const FlightModel& model, std::size_t p)
-    : model_(model), phase_(p), config_(config_of(model, p)) {}
+    : model_(model), phase_(p), config_(config_of(model, p)), through_(p) {
+  if (!config_.through_phase.empty()) {
+    through_ = later_phase_index(model.mission(), p, config_.through_phase,
+                                 fmt::format("phases[{}].guidance.explicit.through", p));
+  }
+}
 
 void GuidanceCycle::fail(double t_s, const std::string& why) const {
   const MissionConfig& m = model_.mission();
@@ -38,34 +44,15 @@ void GuidanceCycle::fail(double t_s, const std::string& why) const {
                                    m.phases[phase_].name, key, t_s, why));
 }
 
-guidance::BurnModel GuidanceCycle::burn_model(const DiscreteState& ds, const VecX& x,
+guidance::BurnModel GuidanceCycle::burn_model(const FlightSystem& system,
+                                              const DiscreteState& ds, const VecX& x,
                                               double t_s) const {
-  const vehicle::Vehicle& veh = *model_.mission().vehicle;
-  const int propellant = model_.layout().propellant;
-  guidance::BurnModel burn;
-  burn.max_burn_s = std::numeric_limits<double>::infinity();
-  std::vector<double> flow_of_tank(veh.stage_count(), 0.0);
-  for (std::size_t i = 0; i < veh.motor_count(); ++i) {
-    if (!ds.burning(veh, i)) continue;
-    const vehicle::LiquidMotor* liquid = veh.motor(i).liquid();
-    if (liquid == nullptr) {
-      fail(t_s, fmt::format("motor '{}' is solid: explicit guidance cuts its engines off, so "
-                            "the motors burning in its phase must be liquid",
-                            veh.motor(i).name()));
-    }
-    const double xi = liquid->config().misalignment_xi_rad;
-    burn.thrust_N += liquid->config().vacuum_thrust_N * std::cos(xi);
-    burn.mass_flow_kg_s += liquid->full_mass_flow_kg_s();
-    flow_of_tank[veh.motor_tank(i)] += liquid->full_mass_flow_kg_s();
-  }
-  if (!(burn.thrust_N > 0.0)) fail(t_s, "no engine burns in the phase");
-  for (std::size_t k = 0; k < flow_of_tank.size(); ++k) {
-    if (flow_of_tank[k] > 0.0) {
-      burn.max_burn_s =
-          std::min(burn.max_burn_s, x[propellant + static_cast<int>(k)] / flow_of_tank[k]);
-    }
-  }
-  return burn;
+  std::string why;
+  const double time_in_phase_s = system.workspace().scalar(model_.vars().t_phase);
+  const std::optional<guidance::BurnModel> burn =
+      plan_burns({model_, phase_, through_, ds, x, time_in_phase_s}, why);
+  if (!burn) fail(t_s, why);
+  return *burn;
 }
 
 void GuidanceCycle::engage(const guidance::PoweredState& now, double t_s) {
@@ -117,7 +104,7 @@ guidance::ExplicitSolution GuidanceCycle::correct_for_coast(const guidance::Powe
                                                             double t_s) {
   const EnvironmentConfig& env = model_.mission().environment;
   const guidance::ExplicitGuidanceOptions& o = config_.options;
-  const int steps = std::max(4, static_cast<int>(std::ceil(s.t_go_s / o.predictor_step_s)));
+  const int steps = solver_->free_burn_steps(burn, s.t_go_s);
   const guidance::PoweredState f = solver_->predict(now, burn, s.program, s.t_go_s, steps);
   const auto [rp_flown, ra_flown] =
       guidance::flown_apsides(f.r_m, f.v_m_s, *env.gravity, env.mu_m3_s2);
@@ -145,7 +132,7 @@ void GuidanceCycle::update(FlightSystem& system, DiscreteState& ds, double t_s, 
   now.r_m = x.segment<3>(l.r);
   now.v_m_s = x.segment<3>(l.v);
   now.mass_kg = system.workspace().scalar(model_.vars().mass);
-  const guidance::BurnModel burn = burn_model(ds, x, t_s);
+  const guidance::BurnModel burn = burn_model(system, ds, x, t_s);
   if (!solver_) engage(now, t_s);
   guidance::ExplicitSolution s = solver_->solve(now, burn, last_ ? &*last_ : nullptr);
   ++cycles_;

@@ -35,7 +35,9 @@ class GuidanceCycle {
   int cycles() const noexcept { return cycles_; }  ///< solves so far
 
  private:
-  guidance::BurnModel burn_model(const DiscreteState& ds, const VecX& x, double t_s) const;
+  /// The burns to predict (burn_plan.hpp); fails the guidance when they cannot be.
+  guidance::BurnModel burn_model(const FlightSystem& system, const DiscreteState& ds,
+                                 const VecX& x, double t_s) const;
   void engage(const guidance::PoweredState& now, double t_s);
   /// target.flown_apsides: moves the osculating target by the drift of the apsides over the
   /// coast after the predicted cut-off (guidance::flown_apsides) and solves again.
@@ -47,6 +49,7 @@ class GuidanceCycle {
   const FlightModel& model_;
   std::size_t phase_;
   const guidance::ExplicitGuidanceConfig& config_;
+  std::size_t through_;  ///< the phase whose burn the guidance cuts off (this one or later)
   std::optional<guidance::ExplicitGuidance> solver_;  // built at engagement
   std::optional<guidance::ExplicitSolution> last_;
   std::optional<double> next_cycle_s_;

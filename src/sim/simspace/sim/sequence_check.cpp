@@ -39,6 +39,7 @@ class SequenceWalk {
       }
       prefix_.clear();
       check_ends(phase);
+      check_through(phase);
     }
     return std::move(faults_);
   }
@@ -137,6 +138,7 @@ class SequenceWalk {
   }
 
   void check_ends(const PhaseConfig& phase);
+  void check_through(const PhaseConfig& phase);
 
   const MissionConfig& m_;
   const vehicle::Vehicle& veh_;
@@ -199,6 +201,43 @@ void SequenceWalk::check_ends(const PhaseConfig& phase) {
     }
   }
   if (only_times) earliest_start_s_ = std::max(earliest_start_s_, earliest_end_s);
+}
+
+bool ends_on(const PhaseConfig& phase, EndCondition::Kind kind) {
+  return std::any_of(phase.end.begin(), phase.end.end(),
+                     [kind](const EndCondition& c) { return c.kind == kind; });
+}
+
+/// A guidance that looks across later phases (explicit.through): the named phase comes later
+/// and ends on its own guidance's cut-off; every phase between ends on a time in phase or a
+/// burnout (what the prediction can foresee); this phase does not end on a cut-off itself.
+void SequenceWalk::check_through(const PhaseConfig& phase) {
+  using K = EndCondition::Kind;
+  if (!phase.explicit_guidance || phase.explicit_guidance->through_phase.empty()) return;
+  const std::string& name = phase.explicit_guidance->through_phase;
+  const char* key = "guidance.explicit.through";
+  std::size_t q = p_ + 1;
+  while (q < m_.phases.size() && m_.phases[q].name != name) ++q;
+  if (q == m_.phases.size()) {
+    fault(key, 0, fmt::format("no later phase is called '{}'", name));
+    return;
+  }
+  if (ends_on(phase, K::guidance_cutoff)) {
+    fault(key, 0, fmt::format("the phase ends on its guidance's cut-off, so the guidance "
+                              "cannot go on through phase '{}'", name));
+  }
+  const PhaseConfig& last = m_.phases[q];
+  if (!last.explicit_guidance || !ends_on(last, K::guidance_cutoff)) {
+    fault(key, 0, fmt::format("phase '{}' must have an explicit guidance and end on its "
+                              "cut-off (end: {{guidance: cutoff}})", name));
+  }
+  for (std::size_t r = p_ + 1; r < q; ++r) {
+    if (!ends_on(m_.phases[r], K::phase_time) && !ends_on(m_.phases[r], K::burnout)) {
+      fault(key, 0, fmt::format("phase '{}', between, ends neither on a time in phase nor on "
+                                "a burnout: the guidance cannot predict its duration",
+                                m_.phases[r].name));
+    }
+  }
 }
 
 }  // namespace

@@ -26,6 +26,9 @@ struct SequenceFault {
 ///  - jettisoning a part already jettisoned (in an earlier phase or earlier in the list);
 ///  - naming a motor or part twice in one list;
 ///  - a burnout end on a motor that is not burning in that phase;
+///  - an explicit guidance looking across (explicit.through) to a phase that is not later, or
+///    does not end on its own guidance's cut-off, past a phase between that ends neither on a
+///    time in phase nor on a burnout, or from a phase that ends on a cut-off itself;
 ///  - an end that cannot occur: a mission time at or before the earliest time the phase can
 ///    start, a Mach or dynamic-pressure end without an atmosphere.
 /// "Burning" is what the sequence alone says: ignited and neither cut off nor ended by a
