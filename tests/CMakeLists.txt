@@ -105,4 +105,14 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND TARGET simspace)
                    ${SIMSPACE_NPM_DIR}/node_modules/playwright-core)
   set_tests_properties(Report.TheSlv3ReportOpensInChromiumWithEveryPlotAndTheMapDrawn PROPERTIES
                        TIMEOUT 300 LABELS browser)
+  # The report of the SLV-3 example campaign (100 samples): every histogram and scatter drawn,
+  # the impact ellipses on the maps; the screenshot report_test/report_montecarlo.png.
+  add_test(NAME Report.TheCampaignReportOpensInChromiumWithEveryHistogramScatterAndEllipseDrawn
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.sh $<TARGET_FILE:simspace>
+                   ${PROJECT_SOURCE_DIR}/examples/montecarlo/slv3_campaign.yaml
+                   ${PROJECT_BINARY_DIR}/report_test
+                   ${SIMSPACE_NPM_DIR}/node_modules/playwright-core montecarlo)
+  set_tests_properties(
+    Report.TheCampaignReportOpensInChromiumWithEveryHistogramScatterAndEllipseDrawn PROPERTIES
+    TIMEOUT 300 LABELS browser)
 endif()

@@ -1,8 +1,9 @@
-/// `simspace montecarlo CAMPAIGN.yaml -o DIR [-j N] [--samples N] [--seed S] [--resume] [-q]`:
-/// a Monte Carlo campaign of dispersed flights on every thread, and across MPI ranks under
-/// mpirun (docs/montecarlo.md). Exit status: 0 when every sample was flown and recorded
-/// (whatever became of each: samples.csv records it), 1 a run-time failure of the campaign
-/// (a file that cannot be written, a lost rank), 2 bad input.
+/// `simspace montecarlo CAMPAIGN.yaml -o DIR [-j N] [--samples N] [--seed S] [--resume]
+/// [--report] [-q]`: a Monte Carlo campaign of dispersed flights on every thread, and across MPI
+/// ranks under mpirun (docs/montecarlo.md); with --report, report.html of the campaign too.
+/// Exit status: 0 when every sample was flown and recorded (whatever became of each: samples.csv
+/// records it), 1 a run-time failure of the campaign (a file that cannot be written, a lost
+/// rank), 2 bad input.
 
 #include <fmt/core.h>
 
@@ -17,6 +18,7 @@
 #include "simspace/campaign/campaign_runner.hpp"
 #include "simspace/campaign/campaign_statistics.hpp"
 #include "simspace/campaign/cluster.hpp"
+#include "simspace/report/html_report.hpp"
 
 namespace simspace::app {
 namespace {
@@ -28,6 +30,7 @@ struct MonteCarloOptions {
   long long samples = -1;  // -1: as the file says
   std::string seed;        // "": as the file says
   bool resume = false;
+  bool report = false;  // also write report.html into the output folder
   bool quiet = false;
 };
 
@@ -72,6 +75,10 @@ int montecarlo(const MonteCarloOptions& o) {
     for (const std::filesystem::path& p : files.paths) fmt::print(" {}", p.string());
     fmt::print("\n");
   }
+  if (o.report) {
+    const std::filesystem::path page = report::write_report(dir);
+    if (!o.quiet) fmt::print("report: {}\n", page.string());
+  }
   return 0;
 }
 
@@ -87,6 +94,8 @@ void register_montecarlo_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--samples", opts->samples, "Number of samples, overriding the file");
   cmd->add_option("--seed", opts->seed, "Seed, overriding the file");
   cmd->add_flag("--resume", opts->resume, "Keep DIR/samples.csv and fly only the missing samples");
+  cmd->add_flag("--report", opts->report,
+                "Also write report.html into the output folder (simspace report)");
   cmd->add_flag("-q,--quiet", opts->quiet, "Print nothing but errors");
   cmd->callback([opts, &exit_code] { exit_code = montecarlo(*opts); });
 }

@@ -1,4 +1,5 @@
-/// `simspace report OUT_DIR`: report.html from the files a run or an optimisation wrote.
+/// `simspace report OUT_DIR`: report.html from the files a run, an optimisation or a Monte Carlo
+/// campaign wrote.
 
 #include <fmt/core.h>
 
@@ -15,8 +16,10 @@ void register_report_command(CLI::App& app) {
   auto dir = std::make_shared<std::string>();
   auto quiet = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand(
-      "report", "Write OUT_DIR/report.html (plots, map, tables) from a run's output folder");
-  cmd->add_option("out_dir", *dir, "Output folder of `simspace run` or `simspace optimize`")
+      "report",
+      "Write OUT_DIR/report.html (plots, map, tables) from a run's or a campaign's output folder");
+  cmd->add_option("out_dir", *dir,
+                  "Output folder of `simspace run`, `simspace optimize` or `simspace montecarlo`")
       ->required()
       ->check(CLI::ExistingDirectory);
   cmd->add_flag("-q,--quiet", *quiet, "Print nothing but errors");

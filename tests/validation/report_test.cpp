@@ -1,12 +1,16 @@
 /// report.html of the SLV-3 flight: written fast and small from the folder a run wrote, with
-/// everything it needs inlined and the run's text unable to break out of its place.
+/// everything it needs inlined and the run's text unable to break out of its place; and the
+/// report of a Monte Carlo campaign's folder, its statistics embedded and its samples thinned.
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "simspace/core/error.hpp"
@@ -14,6 +18,7 @@
 #include "simspace/io/mission_flight.hpp"
 #include "simspace/io/mission_loader.hpp"
 #include "simspace/io/run_outputs.hpp"
+#include "simspace/report/campaign_folder.hpp"
 #include "simspace/report/html_report.hpp"
 #include "simspace/report/run_folder.hpp"
 #include "simspace_testing.hpp"
@@ -41,8 +46,49 @@ class ReportTest : public ::testing::Test {
     io::write_run_outputs(dir_, *build.mission, f.result, &f.safety, true);
   }
 
+  /// Flies the SLV-3 example campaign (examples/montecarlo, 3-DOF, impacts and two ellipse
+  /// pairs) with `samples` samples on two threads and --report into dir_, as the program does.
+  void fly_slv3_campaign(int samples) {
+    const std::string cmd =
+        fmt::format("'{}' montecarlo '{}' -o '{}' --samples {} -j 2 -q --report > /dev/null 2>&1",
+                    testing::cli_path().string(),
+                    (testing::source_dir() / "examples/montecarlo/slv3_campaign.yaml").string(),
+                    dir_.string(), samples);
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  }
+
+  void write_file(const std::string& name, const std::string& text) {
+    fs::create_directories(dir_);
+    std::ofstream(dir_ / name) << text;
+  }
+
   fs::path dir_;
 };
+
+std::string file_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The data a page embeds (its "simspace-data" element; "<\/" reads back as "</" in JSON).
+nlohmann::json embedded_data(const std::string& html) {
+  const std::string open = "<script type=\"application/json\" id=\"simspace-data\">";
+  const std::size_t begin = html.find(open);
+  if (begin == std::string::npos) return nullptr;
+  const std::size_t end = html.find("</script>", begin);
+  return nlohmann::json::parse(html.substr(begin + open.size(), end - begin - open.size()));
+}
+
+/// Nothing in a page that a browser would fetch: no external script, style sheet, image or
+/// import.
+void expect_nothing_fetched(const std::string& html) {
+  for (const char* fetch :
+       {"<script src", "<link", "src=\"http", "href=\"http", "url(http", "@import"}) {
+    EXPECT_EQ(html.find(fetch), std::string::npos) << fetch;
+  }
+}
 
 TEST_F(ReportTest, TheSlv3ReportIsWrittenInUnderHalfASecondAndUnderTwoMegabytes) {
   fly_slv3();
@@ -65,8 +111,7 @@ TEST_F(ReportTest, ThePageInlinesEverythingAndCarriesEveryPart) {
   EXPECT_TRUE(data.contains("impacts"));
   EXPECT_FALSE(data.contains("history"));  // a run, not an optimisation
   const std::string html = report_html(data);
-  EXPECT_EQ(html.find("<script src"), std::string::npos);
-  EXPECT_EQ(html.find("<link"), std::string::npos);
+  expect_nothing_fetched(html);
   EXPECT_NE(html.find("uPlot"), std::string::npos);
   EXPECT_NE(html.find("\"type\":\"Topology\""), std::string::npos);  // the land map
 }
@@ -97,6 +142,84 @@ TEST_F(ReportTest, LongTrajectoriesAreThinnedKeepingTheLastRow) {
   EXPECT_LE(t.size(), k_max_plotted_rows + 2);
   EXPECT_EQ(t.back().get<double>(), 3.0 * k_max_plotted_rows - 1);
   EXPECT_NE(std::find(t.begin(), t.end(), nlohmann::json(10.0)), t.end());  // phase b's start
+}
+
+// 40 samples of the SLV-3 campaign fly in about a second on two threads; their report is
+// written in about 10 ms and is about 0.4 MB (the libraries and the land map are 0.3 MB of it).
+TEST_F(ReportTest, ACampaignsReportEmbedsItsStatisticsAndSamplesAndFetchesNothing) {
+  constexpr int k_samples = 40;
+  fly_slv3_campaign(k_samples);
+  ASSERT_TRUE(fs::exists(dir_ / "report.html"));
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path page = write_report(dir_);  // as `simspace report DIR`
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 0.5);
+  EXPECT_LT(fs::file_size(page), 2u << 20);  // 2 MB
+  const std::string html = file_text(page);
+  expect_nothing_fetched(html);
+  const nlohmann::json mc = embedded_data(html).at("montecarlo");
+  const nlohmann::json statistics = nlohmann::json::parse(file_text(dir_ / "statistics.json"));
+  EXPECT_EQ(mc.at("statistics"), statistics);
+  EXPECT_EQ(statistics.at("samples").get<int>(), k_samples);
+  const nlohmann::json& samples = mc.at("samples");
+  EXPECT_EQ(samples.at("shown").get<int>(), k_samples);  // no thinning below the maximum
+  EXPECT_EQ(samples.at("stride").get<int>(), 1);
+  for (const auto& [status, count] : statistics.at("status").items()) {
+    const auto shown = std::count(samples.at("status").begin(), samples.at("status").end(), status);
+    EXPECT_EQ(shown, count.get<long>()) << status;
+  }
+  for (const nlohmann::json& o : statistics.at("outputs")) {
+    const nlohmann::json& counts =
+        mc.at("histograms").at(o.at("name").get<std::string>()).at("counts");
+    long total = 0;
+    for (const nlohmann::json& c : counts) total += c.get<long>();
+    EXPECT_EQ(total, o.at("statistics").at("count").get<long>()) << o.at("name");
+  }
+  EXPECT_EQ(mc.at("impact_ellipses"),
+            nlohmann::json::parse(file_text(dir_ / "impact_ellipses.geojson")));
+  EXPECT_FALSE(statistics.at("impact_ellipses").empty());
+  EXPECT_EQ(statistics.at("ellipses").size(), 2u);
+  EXPECT_TRUE(mc.at("summary").contains("wall_time_s"));
+  EXPECT_EQ(mc.at("seed").get<std::string>(), "19800718");
+}
+
+TEST_F(ReportTest, ACampaignFolderWithMalformedStatisticsIsAnInputErrorNamingTheFile) {
+  for (const char* text : {"{\"samples\": 3, \"status\"", "[1, 2]", "{\"samples\": 3}"}) {
+    write_file("statistics.json", text);
+    try {
+      read_run_folder(dir_);
+      ADD_FAILURE() << "no InputError for " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("statistics.json"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST_F(ReportTest, ManySamplesAreThinnedKeepingThoseNotOkAndHistogramsCountThemAll) {
+  write_file(
+      "statistics.json",
+      R"({"samples": 6000, "status": {"ok": 5990, "failed": 10}, "outputs": [{"name": "x"}]})");
+  std::string csv = "sample,x [km],status,message\n";
+  for (int i = 5999; i >= 0; --i) {  // any order, as samples.csv is written
+    const bool failed = i % 600 == 1;
+    csv += fmt::format("{},{},{},{}\n", i, failed ? "" : std::to_string(i),
+                       failed ? "failed" : "ok", failed ? "\"diverged, at t = 1 s\"" : "");
+  }
+  write_file("samples.csv", csv);
+  const nlohmann::json mc = read_run_folder(dir_).at("montecarlo");
+  const nlohmann::json& samples = mc.at("samples");
+  EXPECT_EQ(samples.at("stride").get<int>(), 3);                   // ceil(6000 / 2000)
+  EXPECT_EQ(samples.at("shown").get<std::size_t>(), 2000u + 10u);  // every 3rd, the failed
+  EXPECT_EQ(samples.at("sample")[0].get<int>(), 0);                // in sample order
+  EXPECT_EQ(samples.at("sample")[1].get<int>(), 1);                // failed, kept
+  EXPECT_EQ(samples.at("status")[1].get<std::string>(), "failed");
+  EXPECT_TRUE(samples.at("columns").at("x")[1].is_null());  // its value missing
+  EXPECT_EQ(samples.at("units").at("x").get<std::string>(), "km");
+  long total = 0;
+  for (const nlohmann::json& c : mc.at("histograms").at("x").at("counts")) total += c.get<long>();
+  EXPECT_EQ(total, 5990);  // every finite value, not only those shown
+  EXPECT_LE(mc.at("histograms").at("x").at("counts").size(), k_max_histogram_bins);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 #pragma once
 /// report.html: one self-contained page (docs/report.md) with the mission summary, plots against
 /// time with the phase events marked, the altitude against downrange, the ground track, IIP
-/// trace and impacts on a world map, the final orbit, and an optimisation's convergence.
+/// trace and impacts on a world map, the final orbit, and an optimisation's convergence; or a
+/// Monte Carlo campaign's histograms, statistics, covariance ellipses and impact ellipses.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>

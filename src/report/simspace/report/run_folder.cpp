@@ -7,6 +7,8 @@
 
 #include "simspace/core/error.hpp"
 #include "simspace/core/input_file.hpp"
+#include "simspace/report/campaign_folder.hpp"
+#include "simspace/report/folder_files.hpp"
 #include "simspace/report/text_table.hpp"
 
 namespace fs = std::filesystem;
@@ -29,15 +31,6 @@ constexpr std::array k_plotted = {"t",
                                   "alpha_total",
                                   "mach"};
 
-nlohmann::json read_json(const fs::path& file) {
-  const std::string text = read_input_file(file, SourceLocation{file.string(), 0, ""});
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(SourceLocation{file.string(), 0, ""}, std::string("not JSON: ") + e.what());
-  }
-}
-
 /// The rows plotted: every `stride`-th, the last, and each row that starts a phase.
 std::vector<std::size_t> plotted_rows(const TextTable& t) {
   const std::size_t stride = t.rows / k_max_plotted_rows + 1;
@@ -48,10 +41,6 @@ std::vector<std::size_t> plotted_rows(const TextTable& t) {
     if (r % stride == 0 || r + 1 == t.rows || starts_phase) rows.push_back(r);
   }
   return rows;
-}
-
-nlohmann::json number_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nullptr;
 }
 
 nlohmann::json trajectory_json(const TextTable& t) {
@@ -86,21 +75,36 @@ nlohmann::json table_json(const TextTable& t) {
 
 }  // namespace
 
+nlohmann::json read_json_file(const fs::path& file) {
+  const std::string text = read_input_file(file, SourceLocation{file.string(), 0, ""});
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(SourceLocation{file.string(), 0, ""}, std::string("not JSON: ") + e.what());
+  }
+}
+
+nlohmann::json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nullptr;
+}
+
 nlohmann::json read_run_folder(const fs::path& dir) {
+  if (is_campaign_folder(dir)) return read_campaign_folder(dir);
   const fs::path trajectory = dir / "trajectory.csv";
   const fs::path summary = dir / "summary.json";
   if (!fs::exists(trajectory) && !fs::exists(summary)) {
     throw InputError(SourceLocation{"<command line>", 0, "OUT_DIR"},
                      dir.string() +
-                         " holds no trajectory.csv nor summary.json: the output "
-                         "folder of `simspace run` or `simspace optimize` is expected");
+                         " holds no trajectory.csv, summary.json nor statistics.json: the output "
+                         "folder of `simspace run`, `simspace optimize` or `simspace montecarlo` "
+                         "is expected");
   }
   nlohmann::json data = nlohmann::json::object();
   data["folder"] = dir.filename().string();
-  data["summary"] = fs::exists(summary) ? read_json(summary) : nlohmann::json::object();
+  data["summary"] = fs::exists(summary) ? read_json_file(summary) : nlohmann::json::object();
   if (fs::exists(trajectory)) data["trajectory"] = trajectory_json(read_text_table(trajectory));
   if (fs::exists(dir / "ground_track.geojson")) {
-    data["ground_track"] = read_json(dir / "ground_track.geojson");
+    data["ground_track"] = read_json_file(dir / "ground_track.geojson");
   }
   for (const auto& [key, file] :
        {std::pair{"impacts", "impacts.csv"}, std::pair{"history", "history.csv"}}) {
