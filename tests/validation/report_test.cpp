@@ -144,8 +144,8 @@ TEST_F(ReportTest, LongTrajectoriesAreThinnedKeepingTheLastRow) {
   EXPECT_NE(std::find(t.begin(), t.end(), nlohmann::json(10.0)), t.end());  // phase b's start
 }
 
-// 40 samples of the SLV-3 campaign fly in about a second on two threads; their report is
-// written in about 10 ms and is about 0.4 MB (the libraries and the land map are 0.3 MB of it).
+// 40 samples of the SLV-3 campaign fly in about 2.4 s on two threads; their report is written in
+// about 10 ms and is 0.27 MB (the libraries, the land map and the page's code 0.2 MB of it).
 TEST_F(ReportTest, ACampaignsReportEmbedsItsStatisticsAndSamplesAndFetchesNothing) {
   constexpr int k_samples = 40;
   fly_slv3_campaign(k_samples);
