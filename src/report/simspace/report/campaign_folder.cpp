@@ -64,6 +64,15 @@ std::vector<std::size_t> shown_rows(const std::vector<std::size_t>& ordered,
   return rows;
 }
 
+/// The numeric column of samples.csv of the output `o` of statistics.json, or null.
+const TextColumn* output_column(const TextTable& t, const json& o) {
+  if (!o.is_object()) return nullptr;
+  const auto name = o.find("name");
+  if (name == o.end() || !name->is_string()) return nullptr;
+  const TextColumn* c = t.find(name->get<std::string>());
+  return c != nullptr && c->numeric ? c : nullptr;
+}
+
 /// The shown samples of samples.csv: index, status and the columns of `outputs`.
 json samples_json(const TextTable& t, const fs::path& file, const json& outputs) {
   const std::vector<std::size_t> ordered = rows_by_sample(t, file);
@@ -79,8 +88,8 @@ json samples_json(const TextTable& t, const fs::path& file, const json& outputs)
     samples["status"].push_back(status != nullptr ? status->texts[r] : std::string("ok"));
   }
   for (const json& o : outputs) {
-    const TextColumn* c = o.contains("name") ? t.find(o["name"].get<std::string>()) : nullptr;
-    if (c == nullptr || !c->numeric) continue;
+    const TextColumn* c = output_column(t, o);
+    if (c == nullptr) continue;
     json values = json::array();
     for (std::size_t r : rows) values.push_back(number_or_null(c->numbers[r]));
     samples["columns"][c->name] = std::move(values);
@@ -115,8 +124,7 @@ json histogram_json(const TextColumn& c) {
 json histograms_json(const TextTable& t, const json& outputs) {
   json histograms = json::object();
   for (const json& o : outputs) {
-    const TextColumn* c = o.contains("name") ? t.find(o["name"].get<std::string>()) : nullptr;
-    if (c != nullptr && c->numeric) histograms[c->name] = histogram_json(*c);
+    if (const TextColumn* c = output_column(t, o)) histograms[c->name] = histogram_json(*c);
   }
   return histograms;
 }
