@@ -247,5 +247,33 @@ TEST(OptimizeSlv3, MethodOfMultipliersReachesTheSlsqpOptimum) {
               s.simulations);
 }
 
+TEST(OptimizeSlv3, FromTheSlsqpOptimumLeastSquaresMultipliersConvergeAtOnce) {
+  // Level 3 starts from level 2's solution (paper §3.3 i). SLSQP gives no multipliers, so the
+  // method of multipliers estimates them there by least squares (solver.initial_multipliers:
+  // least_squares, §3.2 step i) instead of starting from zero. Measured from the SLSQP
+  // optimum: 41 runs with them, 4,492 with zero multipliers (both within the tolerances).
+  constexpr int k_max_runs_from_the_optimum = 100;
+  const auto p = load_optimize_problem("slv3_max_payload.yaml");
+  trajopt::MissionNlpOptions slsqp = p->options;
+  slsqp.method = "nlopt:LD_SLSQP";
+  const trajopt::MissionNlpResult s = trajopt::solve_mission_nlp(p->nlp, slsqp);
+  ASSERT_TRUE(s.converged) << s.message;
+  trajopt::MissionNlp from_optimum = p->nlp;
+  for (std::size_t i = 0; i < from_optimum.variables.size(); ++i) {
+    from_optimum.variables[i].initial = s.values_si[i];
+  }
+  trajopt::MissionNlpOptions mom = p->options;
+  mom.method = "multipliers";
+  mom.multipliers.least_squares_start = true;
+  const trajopt::MissionNlpResult m = trajopt::solve_mission_nlp(from_optimum, mom);
+  ASSERT_TRUE(m.converged) << m.message;
+  constexpr double k_payload_agreement_kg = 0.2;  // as in MethodOfMultipliersReachesTheSlsqpOptimum
+  EXPECT_NEAR(m.best.objective, s.best.objective, k_payload_agreement_kg);
+  EXPECT_LE(m.simulations, k_max_runs_from_the_optimum);
+  std::printf("  from the SLSQP optimum %.4f kg: multipliers with least-squares start %.4f kg "
+              "in %d runs\n",
+              s.best.objective, m.best.objective, m.simulations);
+}
+
 }  // namespace
 }  // namespace simspace::testing

@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 
+#include "nlp_testing.hpp"
 #include "simspace/core/error.hpp"
 #include "simspace/nlp/nlopt_adapter.hpp"
 
@@ -25,12 +26,7 @@ struct HsCase {
   VecX lambda_star, mu_star;  // empty: not checked
 };
 
-VecX v(std::initializer_list<double> values) {
-  VecX out(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index i = 0;
-  for (double d : values) out[i++] = d;
-  return out;
-}
+using testing::v;
 
 HsCase hs6() {
   HsCase c{"HS6", {}, v({-1.2, 1.0}), v({1.0, 1.0}), 0.0, v({0.0}), {}};
@@ -349,6 +345,30 @@ TEST(MethodOfMultipliers, BadScheduleOptionsAreInputErrors) {
   o = MultiplierOptions{};
   o.initial_inner_tol = -1.0;
   EXPECT_THROW(solve_method_of_multipliers(c.problem, c.x0, bfgs, o), InputError);
+}
+
+TEST(MethodOfMultipliers, ALeastSquaresStartAtTheOptimumHasItsMultipliers) {
+  // HS35 from its optimum: the least-squares estimate of step (i) is the KKT multiplier
+  // mu* = 2/9 (the constraint active, the bounds not), so the first inner minimisation is
+  // already at the solution; from zero multipliers the solve must first move away and back.
+  const HsCase c = hs35();
+  const BfgsMinimiser bfgs;
+  MultiplierOptions ls;
+  ls.least_squares_start = true;
+  ls.max_outer = 1;
+  const NlpResult one = solve_method_of_multipliers(c.problem, c.x_star, bfgs, ls);
+  EXPECT_NEAR(one.inequality_multipliers[0], c.mu_star[0], 1e-6);
+  EXPECT_LT((one.x - c.x_star).lpNorm<Eigen::Infinity>(), 1e-6);
+  ls.max_outer = 60;
+  MultiplierOptions zero;
+  const NlpResult with_ls = solve_method_of_multipliers(c.problem, c.x_star, bfgs, ls);
+  const NlpResult with_zero = solve_method_of_multipliers(c.problem, c.x_star, bfgs, zero);
+  ASSERT_TRUE(with_ls.converged) << with_ls.message;
+  ASSERT_TRUE(with_zero.converged) << with_zero.message;
+  EXPECT_LT(with_ls.outer, with_zero.outer);
+  std::printf("HS35 from x*: least-squares start %d outer, %d evaluations; zero %d outer, %d\n",
+              with_ls.outer, with_ls.inner_evaluations, with_zero.outer,
+              with_zero.inner_evaluations);
 }
 
 }  // namespace

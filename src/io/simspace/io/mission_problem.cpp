@@ -537,6 +537,9 @@ void read_solver(const ConfigNode* node, trajopt::MissionNlpOptions& o) {
       node->get_or("inner_tol_reduction", o.multipliers.inner_tol_reduction);
   o.multipliers.structured_derivatives =
       node->get_or<bool>("structured_derivatives", o.multipliers.structured_derivatives);
+  if (const ConfigNode* m = node->find("initial_multipliers")) {
+    o.multipliers.least_squares_start = m->as_one_of({"zero", "least_squares"}) == "least_squares";
+  }
   o.max_simulations = node->get_or("max_runs", o.max_simulations);
   o.inner.gradient_tol = node->get_or("gradient_tol", o.inner.gradient_tol);
   o.inner.x_tol = node->get_or("x_tol", o.inner.x_tol);

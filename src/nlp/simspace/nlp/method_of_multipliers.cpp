@@ -146,6 +146,55 @@ double kkt_residual(const Linearisation& lin, const VecX& mu, const VecX& grad_j
   return (b + a_t * m).lpNorm<Eigen::Infinity>();
 }
 
+/// Step (i)'s multipliers from the start point itself: the least-squares solution of the
+/// first-order conditions grad I + A_h^T lambda - A_g^T mu = 0 on the free components, over
+/// the equalities and the inequalities within `near` of their bound (scaled units), the
+/// inequalities whose mu comes out negative dropped and the solve repeated (an active-set
+/// non-negative least squares). Inequalities left out get mu = 0.
+void least_squares_multipliers(const Linearisation& lin, const VecX& lower, const VecX& upper,
+                               double near, VecX& lambda, VecX& mu) {
+  std::vector<Eigen::Index> free;
+  for (Eigen::Index i = 0; i < lin.x.size(); ++i) {
+    if (lin.x[i] > lower[i] && lin.x[i] < upper[i]) free.push_back(i);
+  }
+  std::vector<Eigen::Index> active;
+  for (Eigen::Index k = 0; k < lin.g.size(); ++k) {
+    if (lin.g[k] <= near) active.push_back(k);
+  }
+  lambda = VecX::Zero(lin.h.size());
+  mu = VecX::Zero(lin.g.size());
+  const auto n_free = static_cast<Eigen::Index>(free.size());
+  if (n_free == 0) return;
+  for (int pass = 0; pass <= static_cast<int>(lin.g.size()); ++pass) {
+    const Eigen::Index n_h = lin.h.size();
+    const Eigen::Index m = n_h + static_cast<Eigen::Index>(active.size());
+    if (m == 0) return;
+    Eigen::MatrixXd a_t(n_free, m);
+    VecX b(n_free);
+    for (Eigen::Index f = 0; f < n_free; ++f) {
+      const Eigen::Index i = free[static_cast<std::size_t>(f)];
+      b[f] = -lin.grad_i[i];
+      for (Eigen::Index k = 0; k < n_h; ++k) a_t(f, k) = lin.jac_h(k, i);
+      for (std::size_t k = 0; k < active.size(); ++k) {
+        a_t(f, n_h + static_cast<Eigen::Index>(k)) = -lin.jac_g(active[k], i);
+      }
+    }
+    const VecX sol = a_t.completeOrthogonalDecomposition().solve(b);
+    std::vector<Eigen::Index> kept;
+    for (std::size_t k = 0; k < active.size(); ++k) {
+      if (sol[n_h + static_cast<Eigen::Index>(k)] >= 0.0) kept.push_back(active[k]);
+    }
+    if (kept.size() == active.size()) {
+      lambda = sol.head(n_h);
+      for (std::size_t k = 0; k < active.size(); ++k) {
+        mu[active[k]] = sol[n_h + static_cast<Eigen::Index>(k)];
+      }
+      return;
+    }
+    active = kept;
+  }
+}
+
 VecX initial_multipliers(const VecX& given, Eigen::Index size, const std::string& key) {
   if (given.size() == 0) return VecX::Zero(size);
   if (given.size() != size) {
@@ -194,6 +243,17 @@ NlpResult solve_method_of_multipliers(const NlpProblem& problem, const VecX& x0,
   a.lambda = initial_multipliers(lambda0, h.size(), "nlp.lambda0");
   a.mu = initial_multipliers(mu0, g.size(), "nlp.mu0");
   if ((a.mu.array() < 0.0).any()) throw InputError("nlp.mu0", "expected multipliers >= 0");
+  const DifferenceScheme start_scheme = inner.options().differences;
+  if (options.least_squares_start && lambda0.size() == 0 && mu0.size() == 0 &&
+      h.size() + g.size() > 0) {
+    Linearisation start;
+    linearise(problem, x, lower, upper, start_scheme, start);
+    least_squares_multipliers(start, lower, upper, options.least_squares_near, a.lambda, a.mu);
+    if (!a.lambda.allFinite() || !a.mu.allFinite()) {  // a start the problem cannot linearise
+      a.lambda.setZero();
+      a.mu.setZero();
+    }
+  }
   a.k_pen = VecX::Constant(h.size(), options.initial_penalty);
   a.c_pen = VecX::Constant(g.size(), options.initial_penalty);
   // Previous violation measures: +infinity, so the first outer iteration never raises penalties.

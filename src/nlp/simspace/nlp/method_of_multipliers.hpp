@@ -50,6 +50,13 @@ struct MultiplierOptions {
   /// (+ active inequalities) goes to the inner minimiser as a known part of its Hessian
   /// (MinimiseControl::known_hessian). false: the inner differences J (the original scheme).
   bool structured_derivatives = true;
+  /// Step (i) when no initial multipliers are given: estimate them at x0 by least squares
+  /// from the first-order conditions (least_squares_multipliers in the .cpp; one linearisation,
+  /// n or 2n evaluations), so that a start near the solution (a lower level's optimum) begins
+  /// with near-final multipliers instead of zero. false: zero multipliers.
+  bool least_squares_start = false;
+  /// The inequalities within this of their bound at x0 (scaled units) take part in it, >= 0.
+  double least_squares_near = 0.1;
   /// Called after every outer iteration with its record and iterate x (progress displays,
   /// histories). May be empty.
   std::function<void(const OuterIterate&, const VecX& x)> on_outer;

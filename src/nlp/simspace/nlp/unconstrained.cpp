@@ -8,6 +8,7 @@
 #include "simspace/core/error.hpp"
 #include "simspace/nlp/finite_difference.hpp"
 #include "simspace/nlp/nlopt_adapter.hpp"
+#include "simspace/nlp/sensitivity_directed.hpp"
 
 namespace simspace::nlp {
 
@@ -47,6 +48,23 @@ UnconstrainedResult UnconstrainedMinimiser::do_minimise_with(const ScalarFunctio
                                                              const VecX& upper,
                                                              const MinimiseControl&) const {
   return do_minimise(f, x0, lower, upper);
+}
+
+int evaluations_per_gradient(const UnconstrainedOptions& options, const MinimiseControl& control,
+                             Eigen::Index n) {
+  if (control.gradient) return control.evaluations_per_gradient;
+  return static_cast<int>(options.differences.forward ? n : 2 * n);
+}
+
+void minimiser_gradient(const ScalarFunction& f, const VecX& x, double f_x, const VecX& lower,
+                        const VecX& upper, const UnconstrainedOptions& options,
+                        const MinimiseControl& control, VecX& grad, Eigen::MatrixXd& known) {
+  if (control.gradient) {
+    control.gradient(x, f_x, grad);
+  } else {
+    finite_difference_gradient(f, x, f_x, lower, upper, grad, options.differences);
+  }
+  if (control.known_hessian) control.known_hessian(x, known);
 }
 
 // ---------------------------------------------------------------- BFGS
@@ -224,16 +242,10 @@ UnconstrainedResult BfgsMinimiser::do_minimise_with(const ScalarFunction& f, con
   int evals = 1;
   VecX grad, grad_new, pgrad(n), d(n), x_trial(n), s(n), y(n);
   Eigen::MatrixXd known = Eigen::MatrixXd::Zero(n, n);
-  const int per_gradient = control.gradient ? control.evaluations_per_gradient
-                                            : static_cast<int>(opt.differences.forward ? n : 2 * n);
+  const int per_gradient = evaluations_per_gradient(opt, control, n);
   const auto gradient = [&](const VecX& at, double f_at, VecX& out) {
-    if (control.gradient) {
-      control.gradient(at, f_at, out);
-    } else {
-      finite_difference_gradient(f, at, f_at, lower, upper, out, opt.differences);
-    }
+    minimiser_gradient(f, at, f_at, lower, upper, opt, control, out, known);
     evals += per_gradient;
-    if (control.known_hessian) control.known_hessian(at, known);
   };
   gradient(x, fx, grad);
   QuasiNewtonModel model(n, static_cast<bool>(control.known_hessian));
@@ -433,11 +445,17 @@ std::unique_ptr<UnconstrainedMinimiser> make_minimiser(const std::string& name,
                                                        const std::string& key) {
   if (name == "bfgs") return std::make_unique<BfgsMinimiser>(options);
   if (name == "nelder_mead") return std::make_unique<NelderMeadMinimiser>(options);
+  if (name == "sensitivity_directed" || name == "sensitivity_directed:descending") {
+    SensitivityDirectedOptions search;
+    search.ascending = name == "sensitivity_directed";
+    return std::make_unique<SensitivityDirectedMinimiser>(options, search);
+  }
   const std::string prefix = "nlopt:";
   if (name.rfind(prefix, 0) == 0) {
     return std::make_unique<NloptMinimiser>(name.substr(prefix.size()), options, key);
   }
-  throw InputError(key, "expected one of bfgs, nelder_mead, nlopt:<ALGORITHM>, got '" + name + "'");
+  throw InputError(key, "expected one of bfgs, nelder_mead, sensitivity_directed, "
+                        "sensitivity_directed:descending, nlopt:<ALGORITHM>, got '" + name + "'");
 }
 
 }  // namespace simspace::nlp

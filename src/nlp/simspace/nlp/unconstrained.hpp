@@ -129,7 +129,20 @@ class NelderMeadMinimiser final : public UnconstrainedMinimiser {
                                   const VecX& upper) const override;
 };
 
-/// Builds a minimiser by name: "bfgs", "nelder_mead", or "nlopt:<ALGORITHM>" where
+/// The evaluations of f one gradient costs a minimiser: the control's count when it supplies
+/// the gradient, else n (forward) or 2n (central differences).
+int evaluations_per_gradient(const UnconstrainedOptions& options, const MinimiseControl& control,
+                             Eigen::Index n);
+
+/// The gradient a minimiser uses at x (f(x) = f_x): the control's, or finite differences of f
+/// within the box; and, when the control knows a part of the Hessian, that part in `known`.
+void minimiser_gradient(const ScalarFunction& f, const VecX& x, double f_x, const VecX& lower,
+                        const VecX& upper, const UnconstrainedOptions& options,
+                        const MinimiseControl& control, VecX& grad, Eigen::MatrixXd& known);
+
+/// Builds a minimiser by name: "bfgs", "nelder_mead", "sensitivity_directed" (the level-3
+/// search of paper §3.3, least sensitive variable first; sensitivity_directed.hpp),
+/// "sensitivity_directed:descending" (most sensitive first), or "nlopt:<ALGORITHM>" where
 /// <ALGORITHM> is an NLopt name such as LN_BOBYQA, LN_NELDERMEAD, LD_LBFGS (gradient-based
 /// "LD_" algorithms get finite-difference gradients). Throws InputError with key `key` when
 /// the name is unknown, or when the NLopt algorithm needs constraints or a local optimiser.
