@@ -109,6 +109,36 @@ BENCHMARK(BM_Level2_Slv3_Multipliers)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)-
 void BM_Level2_Slv3_Slsqp(benchmark::State& state) { solve(state, "nlopt:LD_SLSQP"); }
 BENCHMARK(BM_Level2_Slv3_Slsqp)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1);
 
+/// Level 3's start (paper §3.3 i): the method of multipliers from the SLSQP optimum, with the
+/// multipliers estimated there by least squares (arg 1) or started at zero (arg 0), inner
+/// BFGS or (second arg 1) the sensitivity-directed search of §3.3.
+void BM_Level3_Slv3_FromTheSlsqpOptimum(benchmark::State& state) {
+  const auto p = slv3_problem();
+  trajopt::MissionNlpOptions slsqp = p->options;
+  slsqp.method = "nlopt:LD_SLSQP";
+  const trajopt::MissionNlpResult start = trajopt::solve_mission_nlp(p->nlp, slsqp);
+  trajopt::MissionNlp from = p->nlp;
+  for (std::size_t i = 0; i < from.variables.size(); ++i) {
+    from.variables[i].initial = start.values_si[i];
+  }
+  trajopt::MissionNlpOptions o = p->options;
+  o.method = "multipliers";
+  o.multipliers.least_squares_start = state.range(0) == 1;
+  o.minimiser = state.range(1) == 1 ? "sensitivity_directed" : "bfgs";
+  o.threads = 1;
+  trajopt::MissionNlpResult r;
+  for (auto _ : state) r = trajopt::solve_mission_nlp(from, o);
+  state.counters["runs"] = r.simulations;
+  state.counters["payload_kg"] = r.best.objective;
+  state.counters["converged"] = r.converged ? 1 : 0;
+}
+BENCHMARK(BM_Level3_Slv3_FromTheSlsqpOptimum)
+    ->Args({1, 0})
+    ->Args({0, 0})
+    ->Args({1, 1})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+
 /// Strap-on boosters, two burns, a, e, i and RAAN targets: the Delta II 7920-class problem
 /// (eleven variables) by SLSQP, its own solver.
 void BM_Level2_Delta2_Slsqp(benchmark::State& state) {
