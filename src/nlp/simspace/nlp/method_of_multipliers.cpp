@@ -110,6 +110,17 @@ void penalty_gauss_newton(const Linearisation& lin, const Augmentation& a, Eigen
   }
 }
 
+/// The normals of the equalities and of the inequalities `active_g` on the components `free`,
+/// as the columns of A^T (rows: free components; columns: every equality, then each active
+/// inequality; signs as in the Jacobians).
+Eigen::MatrixXd free_normals(const Linearisation& lin, const std::vector<Eigen::Index>& free,
+                             const std::vector<Eigen::Index>& active_g) {
+  Eigen::MatrixXd a_t(static_cast<Eigen::Index>(free.size()),
+                      lin.jac_h.rows() + static_cast<Eigen::Index>(active_g.size()));
+  a_t << lin.jac_h(Eigen::all, free).transpose(), lin.jac_g(active_g, free).transpose();
+  return a_t;
+}
+
 /// First-order KKT residual at lin.x: max |grad I + A^T m| over the components not held on a
 /// bound, A the gradients of the equalities and of the inequalities with mu > 0 (restricted
 /// to those components), m their least-squares multipliers. Unlike grad J (= grad L at the
@@ -128,20 +139,10 @@ double kkt_residual(const Linearisation& lin, const VecX& mu, const VecX& grad_j
   for (Eigen::Index k = 0; k < mu.size(); ++k) {
     if (mu[k] > 0.0) active_g.push_back(k);
   }
-  const auto n_free = static_cast<Eigen::Index>(free.size());
-  const Eigen::Index n_active = lin.jac_h.rows() + static_cast<Eigen::Index>(active_g.size());
-  VecX b(n_free);
-  Eigen::MatrixXd a_t(n_free, n_active);  // A^T on the free components
-  for (Eigen::Index f = 0; f < n_free; ++f) {
-    const Eigen::Index i = free[static_cast<std::size_t>(f)];
-    b[f] = lin.grad_i[i];
-    for (Eigen::Index k = 0; k < lin.jac_h.rows(); ++k) a_t(f, k) = lin.jac_h(k, i);
-    for (std::size_t k = 0; k < active_g.size(); ++k) {
-      a_t(f, lin.jac_h.rows() + static_cast<Eigen::Index>(k)) = lin.jac_g(active_g[k], i);
-    }
-  }
-  if (n_free == 0) return 0.0;
-  if (n_active == 0) return b.lpNorm<Eigen::Infinity>();
+  if (free.empty()) return 0.0;
+  const VecX b = lin.grad_i(free);
+  const Eigen::MatrixXd a_t = free_normals(lin, free, active_g);
+  if (a_t.cols() == 0) return b.lpNorm<Eigen::Infinity>();
   const VecX m = a_t.colPivHouseholderQr().solve(-b);
   return (b + a_t * m).lpNorm<Eigen::Infinity>();
 }
@@ -163,31 +164,22 @@ void least_squares_multipliers(const Linearisation& lin, const VecX& lower, cons
   }
   lambda = VecX::Zero(lin.h.size());
   mu = VecX::Zero(lin.g.size());
-  const auto n_free = static_cast<Eigen::Index>(free.size());
-  if (n_free == 0) return;
+  if (free.empty()) return;
+  const VecX b = lin.grad_i(free);
+  const Eigen::Index n_h = lin.h.size();
   for (int pass = 0; pass <= static_cast<int>(lin.g.size()); ++pass) {
-    const Eigen::Index n_h = lin.h.size();
-    const Eigen::Index m = n_h + static_cast<Eigen::Index>(active.size());
-    if (m == 0) return;
-    Eigen::MatrixXd a_t(n_free, m);
-    VecX b(n_free);
-    for (Eigen::Index f = 0; f < n_free; ++f) {
-      const Eigen::Index i = free[static_cast<std::size_t>(f)];
-      b[f] = -lin.grad_i[i];
-      for (Eigen::Index k = 0; k < n_h; ++k) a_t(f, k) = lin.jac_h(k, i);
-      for (std::size_t k = 0; k < active.size(); ++k) {
-        a_t(f, n_h + static_cast<Eigen::Index>(k)) = -lin.jac_g(active[k], i);
-      }
-    }
-    const VecX sol = a_t.completeOrthogonalDecomposition().solve(b);
+    const Eigen::MatrixXd a_t = free_normals(lin, free, active);
+    if (a_t.cols() == 0) return;
+    // grad I + A_h^T lambda + A_g^T s = 0 with s = -mu: mu >= 0 is s <= 0.
+    const VecX sol = a_t.completeOrthogonalDecomposition().solve(-b);
     std::vector<Eigen::Index> kept;
     for (std::size_t k = 0; k < active.size(); ++k) {
-      if (sol[n_h + static_cast<Eigen::Index>(k)] >= 0.0) kept.push_back(active[k]);
+      if (sol[n_h + static_cast<Eigen::Index>(k)] <= 0.0) kept.push_back(active[k]);
     }
     if (kept.size() == active.size()) {
       lambda = sol.head(n_h);
       for (std::size_t k = 0; k < active.size(); ++k) {
-        mu[active[k]] = sol[n_h + static_cast<Eigen::Index>(k)];
+        mu[active[k]] = -sol[n_h + static_cast<Eigen::Index>(k)];
       }
       return;
     }

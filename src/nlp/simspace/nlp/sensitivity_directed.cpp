@@ -59,6 +59,18 @@ struct LineResult {
 std::pair<double, double> step_range(const VecX& x, const VecX& d, const VecX& lower,
                                      const VecX& upper);
 
+/// The minimum-norm least-squares solution y of K(free, free) y = -rhs(free), in a vector of
+/// K's size that is zero off `free`.
+VecX solve_on(const Eigen::MatrixXd& k, const VecX& rhs, const std::vector<Eigen::Index>& free) {
+  VecX out = VecX::Zero(k.rows());
+  if (free.empty()) return out;
+  const Eigen::MatrixXd k_ff = k(free, free);
+  const VecX rhs_f = rhs(free);
+  const VecX y = k_ff.completeOrthogonalDecomposition().solve(-rhs_f);
+  out(free) = y;
+  return out;
+}
+
 /// One minimisation's state (SensitivityDirectedMinimiser::do_minimise_with).
 class Search {
  public:
@@ -232,24 +244,12 @@ LineResult Search::line_search(const VecX& d, std::vector<Sample> pts, double sl
 /// constraints, the others following only as far as the constraints need; without one it is
 /// the paper's move of variable i alone.
 VecX Search::direction(Eigen::Index i) const {
-  VecX d = VecX::Zero(n_);
-  d[i] = 1.0;
   std::vector<Eigen::Index> free;
   for (Eigen::Index j = 0; j < n_; ++j) {
     if (j != i && x_[j] > lower_[j] && x_[j] < upper_[j] && known_(i, j) != 0.0) free.push_back(j);
   }
-  if (free.empty()) return d;
-  const auto m = static_cast<Eigen::Index>(free.size());
-  Eigen::MatrixXd k_ff(m, m);
-  VecX k_fi(m);
-  for (Eigen::Index p = 0; p < m; ++p) {
-    k_fi[p] = known_(free[static_cast<std::size_t>(p)], i);
-    for (Eigen::Index q = 0; q < m; ++q) {
-      k_ff(p, q) = known_(free[static_cast<std::size_t>(p)], free[static_cast<std::size_t>(q)]);
-    }
-  }
-  const VecX c = k_ff.completeOrthogonalDecomposition().solve(-k_fi);
-  for (Eigen::Index p = 0; p < m; ++p) d[free[static_cast<std::size_t>(p)]] = c[p];
+  VecX d = solve_on(known_, known_.col(i), free);
+  d[i] = 1.0;
   return d;
 }
 
@@ -324,19 +324,7 @@ void Search::restoration_move() {
   for (Eigen::Index j = 0; j < n_; ++j) {
     if (!held(j)) free.push_back(j);
   }
-  const auto m = static_cast<Eigen::Index>(free.size());
-  Eigen::MatrixXd k_ff(m, m);
-  VecX g_f(m);
-  for (Eigen::Index p = 0; p < m; ++p) {
-    g_f[p] = grad_[free[static_cast<std::size_t>(p)]];
-    for (Eigen::Index q = 0; q < m; ++q) {
-      k_ff(p, q) = known_(free[static_cast<std::size_t>(p)], free[static_cast<std::size_t>(q)]);
-    }
-  }
-  if (m == 0 || k_ff.lpNorm<Eigen::Infinity>() == 0.0) return;
-  const VecX d_f = k_ff.completeOrthogonalDecomposition().solve(-g_f);
-  VecX d = VecX::Zero(n_);
-  for (Eigen::Index p = 0; p < m; ++p) d[free[static_cast<std::size_t>(p)]] = d_f[p];
+  const VecX d = solve_on(known_, grad_, free);  // zero without a known K
   if (d.lpNorm<Eigen::Infinity>() == 0.0) return;
   const auto [s_min, s_max] = step_range(x_, d, lower_, upper_);
   const LineResult r = line_search(d, {{0.0, fx_}}, grad_.dot(d), d.dot(known_ * d), 1.0, s_min,

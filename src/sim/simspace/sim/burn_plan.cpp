@@ -61,11 +61,6 @@ double time_in_phase_end_s(const PhaseConfig& phase) {
   return t;
 }
 
-bool ends_on(const PhaseConfig& phase, EndCondition::Kind kind) {
-  return std::any_of(phase.end.begin(), phase.end.end(),
-                     [kind](const EndCondition& c) { return c.kind == kind; });
-}
-
 void burn_for(const Engines& e, double duration_s, std::vector<double>& propellant_kg) {
   for (std::size_t k = 0; k < propellant_kg.size(); ++k) {
     propellant_kg[k] = std::max(0.0, propellant_kg[k] - e.flow_of_tank_kg_s[k] * duration_s);
@@ -148,9 +143,9 @@ std::optional<guidance::BurnModel> plan_burns(const BurnPlanRequest& r, std::str
 
 std::size_t later_phase_index(const MissionConfig& mission, std::size_t phase,
                               const std::string& name, const std::string& key) {
+  if (const std::optional<std::size_t> q = later_phase(mission, phase, name)) return *q;
   std::string later;
   for (std::size_t q = phase + 1; q < mission.phases.size(); ++q) {
-    if (mission.phases[q].name == name) return q;
     later += (later.empty() ? "" : ", ") + mission.phases[q].name;
   }
   throw InputError(key, fmt::format("no later phase is called '{}' (the phases after '{}': {})",

@@ -3,9 +3,12 @@
 /// sequence of phases, each with its bucket of data (paper §2.6, the MATS bucket concept).
 /// Built by io from a mission file, or directly in code; run by sim::run_mission.
 
+#include <algorithm>
+#include <cstddef>
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -177,5 +180,21 @@ struct MissionConfig {
   /// code. Keys left at their defaults have no entry.
   std::map<std::string, SourceLocation> input_locations;
 };
+
+/// Whether `phase` has an end condition of `kind`.
+inline bool ends_on(const PhaseConfig& phase, EndCondition::Kind kind) {
+  return std::any_of(phase.end.begin(), phase.end.end(),
+                     [kind](const EndCondition& c) { return c.kind == kind; });
+}
+
+/// The index of the first phase called `name` after phase `phase` of `mission`; empty when
+/// none is.
+inline std::optional<std::size_t> later_phase(const MissionConfig& mission, std::size_t phase,
+                                              const std::string& name) {
+  for (std::size_t q = phase + 1; q < mission.phases.size(); ++q) {
+    if (mission.phases[q].name == name) return q;
+  }
+  return std::nullopt;
+}
 
 }  // namespace simspace::sim

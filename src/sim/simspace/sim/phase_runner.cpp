@@ -276,11 +276,8 @@ void PhaseRunner::add_guidance_instants(const PhaseConfig& phase, PhaseEvents& e
   if (const auto next = guidance_->next_cycle_s()) {
     ev.scheduled.push_back({*next, {EventKind::guidance_cycle, false, "guidance_cycle", -1}});
   }
-  const bool ends_on_cutoff =
-      std::any_of(phase.end.begin(), phase.end.end(), [](const EndCondition& c) {
-        return c.kind == EndCondition::Kind::guidance_cutoff;
-      });
-  if (const auto cutoff = guidance_->cutoff_s(); cutoff && ends_on_cutoff) {
+  const auto cutoff = guidance_->cutoff_s();
+  if (cutoff && ends_on(phase, EndCondition::Kind::guidance_cutoff)) {
     ev.scheduled.push_back(
         {*cutoff, {EventKind::guidance_cutoff, true, "end.guidance_cutoff", -1}});
   }

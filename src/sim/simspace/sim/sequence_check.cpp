@@ -192,20 +192,12 @@ void SequenceWalk::check_ends(const PhaseConfig& phase) {
     burning_[i] = phase.end.size() == 1 ? Burning::no : Burning::maybe;
   }
   // The explicit guidance's cut-off shuts down every motor burning.
-  const bool cutoff = std::any_of(phase.end.begin(), phase.end.end(), [](const EndCondition& c) {
-    return c.kind == K::guidance_cutoff;
-  });
-  if (cutoff) {
+  if (ends_on(phase, K::guidance_cutoff)) {
     for (Burning& b : burning_) {
       if (b != Burning::no) b = phase.end.size() == 1 ? Burning::no : Burning::maybe;
     }
   }
   if (only_times) earliest_start_s_ = std::max(earliest_start_s_, earliest_end_s);
-}
-
-bool ends_on(const PhaseConfig& phase, EndCondition::Kind kind) {
-  return std::any_of(phase.end.begin(), phase.end.end(),
-                     [kind](const EndCondition& c) { return c.kind == kind; });
 }
 
 /// A guidance that looks across later phases (explicit.through): the named phase comes later
@@ -216,12 +208,12 @@ void SequenceWalk::check_through(const PhaseConfig& phase) {
   if (!phase.explicit_guidance || phase.explicit_guidance->through_phase.empty()) return;
   const std::string& name = phase.explicit_guidance->through_phase;
   const char* key = "guidance.explicit.through";
-  std::size_t q = p_ + 1;
-  while (q < m_.phases.size() && m_.phases[q].name != name) ++q;
-  if (q == m_.phases.size()) {
+  const std::optional<std::size_t> found = later_phase(m_, p_, name);
+  if (!found) {
     fault(key, 0, fmt::format("no later phase is called '{}'", name));
     return;
   }
+  const std::size_t q = *found;
   if (ends_on(phase, K::guidance_cutoff)) {
     fault(key, 0, fmt::format("the phase ends on its guidance's cut-off, so the guidance "
                               "cannot go on through phase '{}'", name));
