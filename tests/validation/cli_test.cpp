@@ -121,7 +121,11 @@ TEST_F(CliTest, ExportDmlWritesAVehicleThatFlies) {
 }
 
 TEST_F(CliTest, ExportDmlRefusesAModelItCannotWriteWithExit2) {
-  // A DAVE-ML model is exported by copying its file, not by export-dml.
+  // A DAVE-ML model is exported by copying its file, not by export-dml. The example reads the
+  // NESC model where it lies, beside the source tree (its own relative path): skipped, as the
+  // other tests of the reference data are, when that folder is not there.
+  SIMSPACE_REQUIRE_VALIDATION_FILE(examples_ / "vehicles" /
+                                   "../../../../shared/validation/nesc/models/brick_inertia.dml");
   const Outcome r = run_cli(
       cat("export-dml ", q(examples_ / "vehicles" / "brick_dml.yaml"), " -o ", q(dir_ / "dml")));
   EXPECT_EQ(r.status, 2) << r.output;
