@@ -66,6 +66,8 @@ find_package(yaml-cpp REQUIRED)
 simspace_add_layer(io DEPENDS core daveml env guidance hste math nlp ode safety sim staging trajopt vehicle)
 find_package(nlohmann_json REQUIRED)
 simspace_link(io yaml-cpp nlohmann_json::nlohmann_json)
+# The optimisation hierarchy as one job (docs/design.md).
+simspace_add_layer(design DEPENDS core hste io sim staging trajopt)
 # Monte Carlo campaigns (docs/montecarlo.md): threads always, MPI ranks when MPI is found.
 simspace_add_layer(campaign DEPENDS core io montecarlo safety sim trajopt)
 option(SIMSPACE_MPI "Run Monte Carlo campaigns across MPI ranks when MPI is found" ON)

@@ -31,6 +31,9 @@ void register_report_command(CLI::App& app);
 /// optimisation did not converge or a staging problem has no solution.
 void register_optimize_command(CLI::App& app, int& exit_code);
 
+/// `simspace design`: requirements to a vehicle and mission, levels 1-3 (cmd_design.cpp).
+void register_design_command(CLI::App& app, int& exit_code);
+
 /// `simspace montecarlo CAMPAIGN -o DIR`: a Monte Carlo campaign of dispersed flights
 /// (docs/montecarlo.md). `exit_code` stays 0 when every sample was recorded.
 void register_montecarlo_command(CLI::App& app, int& exit_code);

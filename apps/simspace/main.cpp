@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   simspace::app::register_env_command(app);
   simspace::app::register_mission_commands(app, exit_code);
   simspace::app::register_optimize_command(app, exit_code);
+  simspace::app::register_design_command(app, exit_code);
   simspace::app::register_export_command(app);
   simspace::app::register_montecarlo_command(app, exit_code);
   simspace::app::register_report_command(app);
