@@ -1,0 +1,109 @@
+// `simspace design` on its two examples (docs/design.md): the vehicle and mission it writes,
+// flown as `simspace run` flies them in 6-DOF, reach the target orbit within the
+// requirements' tolerances and keep every limit; levels.csv records each level's design and
+// its 6-DOF miss.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "simspace/core/constants.hpp"
+#include "simspace/design/design_job.hpp"
+#include "simspace/design/requirements.hpp"
+#include "simspace/io/config_loader.hpp"
+#include "simspace/io/mission_flight.hpp"
+#include "simspace/sim/trajectory.hpp"
+#include "simspace_testing.hpp"
+
+namespace simspace::testing {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double k_deg = constants::k_deg;
+// The acceptance band for the written design flown in 6-DOF.
+constexpr double k_orbit_tol_m = 2000.0;
+constexpr double k_inclination_tol_rad = 0.05 * k_deg;
+
+struct Flown {
+  sim::RunResult run;
+  double perigee_m = 0.0, apogee_m = 0.0, inclination_rad = 0.0, max_q_pa = 0.0;
+};
+
+/// Flies `mission` as `simspace run` would (its own dof: 6).
+Flown fly(const fs::path& mission) {
+  const io::ConfigNode root = io::load_config(mission);
+  Flown f;
+  f.run = io::fly_mission(io::build_mission_parts(root)).result;
+  const std::vector<double>& last = f.run.trajectory.rows.back();
+  f.perigee_m = last[sim::column_index("perigee_altitude")];
+  f.apogee_m = last[sim::column_index("apogee_altitude")];
+  f.inclination_rad = last[sim::column_index("orbit_i")];
+  for (double q : f.run.trajectory.column("qbar")) {
+    if (std::isfinite(q)) f.max_q_pa = std::max(f.max_q_pa, q);
+  }
+  return f;
+}
+
+struct Designed {
+  design::DesignRequirements req;
+  design::DesignResult result;
+  fs::path dir;
+};
+
+Designed design_example(const std::string& name) {
+  Designed d;
+  d.req = design::read_requirements(source_dir() / "examples" / "design" / (name + ".yaml"));
+  d.dir = fs::temp_directory_path() / ("simspace_design_" + name);
+  fs::remove_all(d.dir);
+  d.result = design::run_design(d.req, d.dir, [](const std::string&) {});
+  return d;
+}
+
+void expect_on_target(const Designed& d, const Flown& f) {
+  ASSERT_EQ(f.run.status, sim::RunStatus::completed) << f.run.message;
+  EXPECT_NEAR(f.perigee_m, d.req.target.perigee_altitude_m, k_orbit_tol_m);
+  EXPECT_NEAR(f.apogee_m, d.req.target.apogee_altitude_m, k_orbit_tol_m);
+  EXPECT_NEAR(f.inclination_rad, d.req.target.inclination_rad, k_inclination_tol_rad);
+  if (d.req.limits.max_dynamic_pressure_pa) {
+    EXPECT_LE(f.max_q_pa, 1.002 * *d.req.limits.max_dynamic_pressure_pa);  // level 3's tolerance
+  }
+}
+
+TEST(DesignSlv3Class, TheWrittenDesignReachesTheOrbitIn6DofWhereLevel1sMissesIt) {
+  const Designed d = design_example("slv3_class");
+  ASSERT_TRUE(d.result.met) << d.result.message;
+  expect_on_target(d, fly(d.dir / "mission.yaml"));
+  // Level 1's vehicle on the template's first-guess steering misses by hundreds of km.
+  const design::LevelRecord& level1 = d.result.records.front();
+  ASSERT_EQ(level1.level, "1");
+  EXPECT_GT(level1.miss.largest_miss_m(), 100e3);
+  // The cycles make the vehicle lighter than level 1's and still carry the payload.
+  const auto& summary_file = d.dir / "summary.json";
+  ASSERT_TRUE(fs::exists(summary_file));
+  ASSERT_TRUE(fs::exists(d.dir / "levels.csv"));
+  double final_liftoff = 0.0, final_payload = 0.0;
+  for (const design::LevelRecord& r : d.result.records) {
+    if (r.step == "trajectory" && r.miss.completed && r.miss.largest_miss_m() <= k_orbit_tol_m) {
+      final_liftoff = r.liftoff_mass_kg;
+      final_payload = r.payload_kg;
+    }
+  }
+  EXPECT_LT(final_liftoff, 0.9 * level1.liftoff_mass_kg);
+  EXPECT_GE(final_payload, d.req.payload_kg - d.req.payload_tolerance_kg);
+}
+
+TEST(DesignTwoStageLiquid, TheWrittenDesignReachesTheOrbitIn6DofWithItsPropellantReserve) {
+  const Designed d = design_example("two_stage_liquid");
+  ASSERT_TRUE(d.result.met) << d.result.message;
+  const Flown f = fly(d.dir / "mission.yaml");
+  expect_on_target(d, f);
+  double left = 0.0;
+  for (double kg : f.run.propellant_left_kg) left += kg;
+  EXPECT_GE(left, *d.req.limits.min_propellant_reserve_kg - 0.5);  // level 3's tolerance
+}
+
+}  // namespace
+}  // namespace simspace::testing
