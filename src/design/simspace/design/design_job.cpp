@@ -205,7 +205,9 @@ std::vector<StageMasses> sized_masses(const DesignRequirements& req, int level,
   rec.runs += static_cast<int>(r.losses->history.size());
   if (!r.losses->converged) {
     // Level 3 starts from level 1's design instead; levels.csv says so.
-    rec.step = "losses not converged (" + r.losses->message + "): level 1's design kept";
+    rec.step = "losses_not_converged";
+    rec.note = "the staging with losses did not converge (" + r.losses->message +
+               "): level 1's design is kept";
     return masses_of(req, r.discrete ? r.discrete->staging : r.losses->level1.staging);
   }
   return masses_of(req, r.losses->vehicle);
@@ -359,7 +361,8 @@ json record_json(const LevelRecord& r) {
           {"inclination_miss_deg", r.miss.inclination_miss_rad / k_deg},
           {"max_dynamic_pressure_pa", r.miss.max_dynamic_pressure_pa},
           {"propellant_left_kg", r.miss.propellant_left_kg},
-          {"max_violation", r.max_violation}, {"runs", r.runs}, {"seconds", r.seconds}};
+          {"max_violation", r.max_violation}, {"runs", r.runs}, {"seconds", r.seconds},
+          {"note", r.note}};
 }
 
 std::string progress_text(const LevelRecord& r, double elapsed_s) {
@@ -371,8 +374,9 @@ std::string progress_text(const LevelRecord& r, double elapsed_s) {
                                              r.miss.inclination_miss_rad / k_deg)
                                : "6-DOF flight " + r.miss.status;
   return fmt::format("{}: lift-off {:.1f} kg, payload {:.3f} kg, {}, constraint miss {:.3g} x tol, "
-                     "{} runs, {:.1f} s elapsed",
-                     where, r.liftoff_mass_kg, r.payload_kg, miss, r.max_violation, r.runs, elapsed_s);
+                     "{} runs, {:.1f} s elapsed{}",
+                     where, r.liftoff_mass_kg, r.payload_kg, miss, r.max_violation, r.runs, elapsed_s,
+                     r.note.empty() ? "" : "\n  " + r.note);
 }
 
 /// Level 3's steps in order, with what they share.

@@ -45,6 +45,7 @@ struct LevelRecord {
   std::string level;  ///< "1", "2", "3"
   int cycle = 0;      ///< level 3's cycle, 0 for levels 1 and 2
   std::string step;   ///< what produced it: sizing, losses, trajectory, profile
+  std::string note;   ///< why a level's own design was not kept (empty otherwise)
   double liftoff_mass_kg = 0.0;
   double payload_kg = 0.0;
   std::vector<StageMasses> stages;
