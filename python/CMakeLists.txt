@@ -3,7 +3,7 @@
 # so that PYTHONPATH=<build>/python imports it.
 file(GLOB python_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
 pybind11_add_module(_simspace MODULE ${python_srcs})
-target_link_libraries(_simspace PRIVATE simspace_io simspace_campaign)
+target_link_libraries(_simspace PRIVATE simspace_io simspace_campaign simspace_design)
 simspace_warnings(_simspace)
 set(SIMSPACE_PYTHON_DIR "${PROJECT_BINARY_DIR}/python" PARENT_SCOPE)
 set_target_properties(_simspace PROPERTIES LIBRARY_OUTPUT_DIRECTORY

@@ -21,7 +21,7 @@ from ._simspace import Atmosphere, InputError, NumericalError, __version__
 from . import _simspace
 
 __all__ = ["Atmosphere", "InputError", "Mission", "MonteCarloResult", "NumericalError",
-           "OptimizationResult", "RunResult", "Trajectory", "montecarlo", "optimize",
+           "OptimizationResult", "RunResult", "Trajectory", "design", "montecarlo", "optimize",
            "__version__"]
 
 
@@ -143,6 +143,21 @@ def optimize(problem, out_dir=None):
         out_dir = os.path.join("out", os.path.splitext(os.path.basename(problem))[0])
     out_dir = os.fspath(out_dir)
     return OptimizationResult(_simspace._optimize(problem, out_dir), out_dir)
+
+
+def design(requirements, out_dir=None, progress=None):
+    """Designs a vehicle and its ascent from the requirements file `requirements`
+    (docs/design.md): levels 1, 2 and 3 as `simspace design` runs them, writing vehicle.yaml,
+    mission.yaml, levels.csv and summary.json into `out_dir` (default out/<requirements
+    name>). `progress`, if given, is called with each progress line (one per level, level-3
+    pass and step). The GIL is released while the job runs. Returns summary.json as a dict:
+    "met" (the written design reaches the orbit in 6-DOF and keeps every limit), "message",
+    "liftoff_mass_kg", "payload_kg", "levels" (one dict per row of levels.csv),
+    "six_dof_runs", "seconds"."""
+    requirements = os.fspath(requirements)
+    if out_dir is None:
+        out_dir = os.path.join("out", os.path.splitext(os.path.basename(requirements))[0])
+    return _simspace._design(requirements, os.fspath(out_dir), progress)
 
 
 class MonteCarloResult:

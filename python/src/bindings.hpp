@@ -13,6 +13,8 @@ void bind_errors(pybind11::module_& m);
 void bind_mission(pybind11::module_& m);
 /// _optimize: a problem file's trajectory NLP solved, its outputs written.
 void bind_optimize(pybind11::module_& m);
+/// _design: a requirements file designed (levels 1-3), its outputs written.
+void bind_design(pybind11::module_& m);
 /// Atmosphere: a model by name, evaluated over an array of altitudes.
 void bind_atmosphere(pybind11::module_& m);
 /// _montecarlo: a campaign file flown on this process's threads, its outputs written.

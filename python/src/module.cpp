@@ -11,6 +11,7 @@ PYBIND11_MODULE(_simspace, m) {
   simspace::python::bind_errors(m);
   simspace::python::bind_mission(m);
   simspace::python::bind_optimize(m);
+  simspace::python::bind_design(m);
   simspace::python::bind_atmosphere(m);
   simspace::python::bind_montecarlo(m);
 }

@@ -132,6 +132,19 @@ std::string solver_text(const Level3Pass& pass) {
   return t;
 }
 
+/// Whether two runs' rows are equal, NaN (a column the run does not record) equal to NaN.
+bool same_rows(const std::vector<std::vector<double>>& a, const std::vector<std::vector<double>>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t r = 0; r < a.size(); ++r) {
+    if (!std::equal(a[r].begin(), a[r].end(), b[r].begin(), b[r].end(), [](double x, double y) {
+          return x == y || (std::isnan(x) && std::isnan(y));
+        })) {
+      return false;
+    }
+  }
+  return true;
+}
+
 /// Throws when a free value changes nothing a run records (every row the same): such
 /// a value cannot be optimised and would hide a misspelt key or a phase the flight never
 /// reaches. Each value is moved by a twentieth of its range into the interior.
@@ -148,7 +161,7 @@ void check_effects(const DesignRequirements& req, const io::MissionProblem& p) {
     const double step = 0.05 * (v.upper - v.lower);
     x[i] = x0[i] + step <= v.upper ? x0[i] + step : x0[i] - step;
     const sim::RunResult moved = p.nlp.simulate(x);
-    const bool same = moved.trajectory.rows == base.trajectory.rows;
+    const bool same = same_rows(moved.trajectory.rows, base.trajectory.rows);
     if (same) {
       const TrajectoryVariable& tv = req.trajectory[i - 1];
       SourceLocation at = tv.where;
