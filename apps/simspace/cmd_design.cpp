@@ -52,6 +52,18 @@ int design(const DesignOptions& o) {
 
 }  // namespace
 
+bool is_requirements(const io::ConfigNode& root) {
+  return root.is_map() && root.has("target") && root.has("stages");
+}
+
+std::string check_requirements(const std::filesystem::path& file) {
+  const design::DesignRequirements req = design::read_requirements(file);
+  return fmt::format("requirements: {} stages, {} free trajectory values, {} level-3 passes, "
+                     "mission template {}",
+                     req.stages.size(), req.trajectory.size(), req.level3.size(),
+                     req.mission_template.string());
+}
+
 void register_design_command(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<DesignOptions>();
   CLI::App* cmd = app.add_subcommand(

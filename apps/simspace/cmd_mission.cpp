@@ -207,11 +207,15 @@ void register_mission_commands(CLI::App& app, int& exit_code) {
 
   auto check_opts = std::make_shared<MissionOptions>();
   CLI::App* check_cmd = app.add_subcommand(
-      "check", "Validate a mission file, or a problem file and its mission, without flying it");
+      "check", "Validate a mission, problem or requirements file without flying it");
   add_common(check_cmd, *check_opts);
   check_cmd->callback([check_opts] {
     // Read once: a problem file is checked by check_problem, a mission built from this tree.
     const io::ConfigNode root = io::load_config(check_opts->file, overrides_of(*check_opts));
+    if (is_requirements(root)) {
+      fmt::print("{}: ok ({})\n", check_opts->file, check_requirements(check_opts->file));
+      return;
+    }
     if (is_problem(root)) {
       fmt::print("{}: ok ({})\n", check_opts->file, check_problem(check_opts->file));
       return;

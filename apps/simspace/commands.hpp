@@ -34,6 +34,13 @@ void register_optimize_command(CLI::App& app, int& exit_code);
 /// `simspace design`: requirements to a vehicle and mission, levels 1-3 (cmd_design.cpp).
 void register_design_command(CLI::App& app, int& exit_code);
 
+/// True if a file's tree is a requirements file (`target:` and `stages:`).
+bool is_requirements(const io::ConfigNode& root);
+
+/// Reads a requirements file (throws InputError for bad input); returns what `simspace check`
+/// prints after "ok".
+std::string check_requirements(const std::filesystem::path& file);
+
 /// `simspace montecarlo CAMPAIGN -o DIR`: a Monte Carlo campaign of dispersed flights
 /// (docs/montecarlo.md). `exit_code` stays 0 when every sample was recorded.
 void register_montecarlo_command(CLI::App& app, int& exit_code);
