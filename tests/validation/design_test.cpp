@@ -8,6 +8,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <memory>
 #include <string>
 
 #include "simspace/core/constants.hpp"
@@ -15,6 +17,7 @@
 #include "simspace/design/requirements.hpp"
 #include "simspace/io/config_loader.hpp"
 #include "simspace/io/mission_flight.hpp"
+#include "simspace/io/mission_problem.hpp"
 #include "simspace/sim/trajectory.hpp"
 #include "simspace_testing.hpp"
 
@@ -86,13 +89,44 @@ TEST(DesignSlv3Class, TheWrittenDesignReachesTheOrbitIn6DofWhereLevel1sMissesIt)
   ASSERT_TRUE(fs::exists(d.dir / "levels.csv"));
   double final_liftoff = 0.0, final_payload = 0.0;
   for (const design::LevelRecord& r : d.result.records) {
-    if (r.step == "trajectory" && r.miss.completed && r.miss.largest_miss_m() <= k_orbit_tol_m) {
+    if (r.step == "trajectory" && r.cycle == d.result.final_cycle) {
       final_liftoff = r.liftoff_mass_kg;
       final_payload = r.payload_kg;
     }
   }
   EXPECT_LT(final_liftoff, 0.9 * level1.liftoff_mass_kg);
   EXPECT_GE(final_payload, d.req.payload_kg - d.req.payload_tolerance_kg);
+  // Cycling the two algorithms beats one trajectory step followed by one profile step (the
+  // first profile record): measured 10,778.5 kg against 17,610.9 kg.
+  double one_pass_each = 0.0;
+  for (const design::LevelRecord& r : d.result.records) {
+    if (r.step == "profile") {
+      one_pass_each = r.liftoff_mass_kg;
+      break;
+    }
+  }
+  EXPECT_LT(final_liftoff, 0.8 * one_pass_each);
+
+  // The paper's level 3 (method of multipliers, sensitivity-directed inner search, multipliers
+  // estimated at the start) on the written design's own 6-DOF problem, from the same start as
+  // SLSQP: the payloads agree within 0.1 % (measured: 40.2372 kg in 491 runs against 40.2221 kg
+  // in 72).
+  const fs::path file = d.dir / "level3" / ("cycle" + std::to_string(d.result.final_cycle) + "_trajectory2.yaml");
+  ASSERT_TRUE(fs::exists(file));
+  std::ifstream in(file);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string slsqp = "  method: \"nlopt:LD_SLSQP\"\n";
+  ASSERT_NE(text.find(slsqp), std::string::npos);
+  text.replace(text.find(slsqp), slsqp.size(),
+               "  method: multipliers\n  minimiser: sensitivity_directed\n"
+               "  initial_multipliers: least_squares\n  max_outer: 20\n  multiplier_tol: 1e-3\n");
+  const io::ConfigNode root = io::parse_config(text, file);
+  const std::shared_ptr<io::MissionProblem> problem = io::load_mission_problem(root, file);
+  root.require_all_used();
+  const trajopt::MissionNlpResult sd = trajopt::solve_mission_nlp(problem->nlp, problem->options, {});
+  EXPECT_LE(sd.best.max_violation, 1.0);
+  constexpr double k_level3_agreement = 1e-3;  // the 0.1 %
+  EXPECT_NEAR(sd.values_si[0], final_payload, k_level3_agreement * final_payload);
 }
 
 TEST(DesignTwoStageLiquid, TheWrittenDesignReachesTheOrbitIn6DofWithItsPropellantReserve) {

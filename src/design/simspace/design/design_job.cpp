@@ -429,9 +429,9 @@ struct Level3Run {
   /// tolerance; otherwise the profile is sized for the payload plus what the first pass
   /// over-estimates it by (the first pass's payload minus the last's, both converged), and
   /// cycled on the first pass. The best design met so far stays the answer either way.
-  bool final_round(int& cycle) {
+  bool final_round(int& cycle, bool last) {
     const LevelRecord traj = trajectory(cycle, req.level3.size());
-    if (req.objective == DesignObjective::max_payload ||
+    if (last || req.objective == DesignObjective::max_payload ||
         std::abs(traj.payload_kg - req.payload_kg) <= req.payload_tolerance_kg) {
       return true;
     }
@@ -493,8 +493,9 @@ DesignResult run_design(const DesignRequirements& req, const fs::path& dir,
   res.message = settled ? fmt::format("the design settled in cycle {}: no stage mass moves more "
                                       "than {:.3g} kg", cycle - 1, req.mass_tolerance_kg)
                         : fmt::format("the design did not settle in {} cycles", req.max_cycles);
-  for (int round = 0; round < 2 && req.level3.size() > 1; ++round, ++cycle) {
-    if (run.final_round(cycle)) break;
+  // Every round ends with the full model's flight: the last one only verifies.
+  for (int round = 0; round < req.full_rounds && req.level3.size() > 1; ++round, ++cycle) {
+    if (run.final_round(cycle, round == req.full_rounds - 1)) break;
   }
   const std::optional<LevelRecord>& best = run.best;
   // vehicle.yaml is the one the last trajectory step flew (written before it).
@@ -507,6 +508,7 @@ DesignResult run_design(const DesignRequirements& req, const fs::path& dir,
     res.message += fmt::format("; the design of cycle {} is written (lift-off {:.1f} kg)", best->cycle,
                                best->liftoff_mass_kg);
   }
+  res.final_cycle = final_traj->cycle;
   const fs::path chosen = dir / "level3" / fmt::format("cycle{}_design", final_traj->cycle);
   for (const char* f : {"vehicle.yaml", "mission.yaml"}) {
     fs::copy_file(chosen / f, dir / f, fs::copy_options::overwrite_existing);
@@ -527,7 +529,7 @@ DesignResult run_design(const DesignRequirements& req, const fs::path& dir,
   json summary = {{"requirements", req.file.string()}, {"name", req.name}, {"met", res.met},
                   {"message", res.message}, {"levels", levels},
                   {"six_dof_runs", res.six_dof_runs}, {"seconds", res.seconds},
-                  {"liftoff_mass_kg", final_traj->liftoff_mass_kg},
+                  {"liftoff_mass_kg", final_traj->liftoff_mass_kg}, {"final_cycle", res.final_cycle},
                   {"payload_kg", final_traj->payload_kg}};
   write_text(dir / "summary.json", summary.dump(2) + "\n");
   return res;

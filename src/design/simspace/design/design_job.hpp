@@ -61,6 +61,7 @@ struct DesignResult {
   std::vector<LevelRecord> records;
   int six_dof_runs = 0;
   double seconds = 0.0;
+  int final_cycle = 0;  ///< the level-3 cycle whose design is written
 };
 
 /// Progress: one line per level and per cycle.

@@ -124,7 +124,7 @@ std::string map_text(const std::vector<std::pair<std::string, std::string>>& ent
 std::string solver_text(const Level3Pass& pass) {
   std::map<std::string, std::string> s{{"method", "\"nlopt:LD_SLSQP\""}, {"differences", "forward"},
                                        {"difference_step", "1e-7"}, {"gradient_tol", "1e-6"},
-                                       {"x_tol", "1e-8"},
+                                       {"x_tol", "1e-5"},
                                        {"max_runs", std::to_string(pass.max_runs)}};
   for (const auto& [k, v] : pass.solver) s[k] = v;
   std::string t = "solver:\n";

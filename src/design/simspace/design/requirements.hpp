@@ -112,6 +112,9 @@ struct DesignRequirements {
   int max_cycles = 4;
   double mass_tolerance_kg = 1.0;  ///< cycles end when no stage mass moves more
   double payload_tolerance_kg = 0.2;  ///< and the trajectory carries the payload less at most this
+  /// Rounds with every level-3 pass after the cycles on the first (each a trajectory step on
+  /// the full model, then, if it misses the payload, the profile re-sized and cycled again).
+  int full_rounds = 2;
   /// The profile step moves each stage's propellant by at most this fraction per cycle.
   double profile_step = 0.15;
   SourceLocation target_where, stages_where;  ///< for messages about the whole target or stages
