@@ -365,7 +365,8 @@ json record_json(const LevelRecord& r) {
           {"note", r.note}};
 }
 
-std::string progress_text(const LevelRecord& r, double elapsed_s) {
+/// One progress line; `eta_s` < 0 when there is no estimate.
+std::string progress_text(const LevelRecord& r, double elapsed_s, double eta_s) {
   const std::string where = r.level == "3" ? fmt::format("level 3 cycle {} {}", r.cycle, r.step)
                                            : fmt::format("level {} ({})", r.level, r.step);
   const std::string miss = r.miss.completed
@@ -374,8 +375,9 @@ std::string progress_text(const LevelRecord& r, double elapsed_s) {
                                              r.miss.inclination_miss_rad / k_deg)
                                : "6-DOF flight " + r.miss.status;
   return fmt::format("{}: lift-off {:.1f} kg, payload {:.3f} kg, {}, constraint miss {:.3g} x tol, "
-                     "{} runs, {:.1f} s elapsed{}",
+                     "{} runs, {:.1f} s elapsed{}{}",
                      where, r.liftoff_mass_kg, r.payload_kg, miss, r.max_violation, r.runs, elapsed_s,
+                     eta_s < 0.0 ? "" : fmt::format(", ETA at most {:.0f} s", eta_s),
                      r.note.empty() ? "" : "\n  " + r.note);
 }
 
@@ -469,9 +471,18 @@ DesignResult run_design(const DesignRequirements& req, const fs::path& dir,
                "# The mission template of " + req.file.filename().string() +
                    " (simspace design): flown by every level's vehicle.yaml.\n" + text.str());
   }
+  double level3_start_s = -1.0;
+  // The ETA of level 3: the mean time of its cycles so far times the cycles and rounds that
+  // may still come (an upper bound: the cycles usually settle sooner).
   auto record = [&](LevelRecord r) {
     res.records.push_back(r);
-    progress(progress_text(r, seconds_since(t0)));
+    const double now = seconds_since(t0);
+    double eta = -1.0;
+    if (r.level == "3" && level3_start_s >= 0.0 && r.cycle > 0) {
+      const int left = std::max(0, req.max_cycles + req.full_rounds - r.cycle);
+      eta = (now - level3_start_s) / r.cycle * left;
+    }
+    progress(progress_text(r, now, eta));
   };
   // Levels 1 and 2, each written and flown in 6-DOF on the template's steering.
   for (int level : {1, 2}) {
@@ -482,6 +493,7 @@ DesignResult run_design(const DesignRequirements& req, const fs::path& dir,
     record(r);
   }
   Level3State state = start_level3(req, res.records.back());
+  level3_start_s = seconds_since(t0);
   Level3Run run{req, dir, progress, res, state, {}, record};
   // Cycles on the first pass (the fast model) until the design settles, then rounds with every
   // pass (the full model), the profile corrected by the first pass's payload bias.
