@@ -14,11 +14,14 @@
 
 #include "simspace/core/constants.hpp"
 #include "simspace/design/design_job.hpp"
+#include "simspace/design/level3_problem.hpp"
+#include "simspace/design/vehicle_text.hpp"
 #include "simspace/design/requirements.hpp"
 #include "simspace/io/config_loader.hpp"
 #include "simspace/io/mission_flight.hpp"
 #include "simspace/io/mission_problem.hpp"
 #include "simspace/sim/trajectory.hpp"
+#include "simspace/staging/staging.hpp"
 #include "simspace_testing.hpp"
 
 namespace simspace::testing {
@@ -137,6 +140,83 @@ TEST(DesignTwoStageLiquid, TheWrittenDesignReachesTheOrbitIn6DofWithItsPropellan
   double left = 0.0;
   for (double kg : f.run.propellant_left_kg) left += kg;
   EXPECT_GE(left, *d.req.limits.min_propellant_reserve_kg - 0.5);  // level 3's tolerance
+}
+
+}  // namespace
+}  // namespace simspace::testing
+
+namespace simspace::testing {
+namespace {
+
+constexpr double k_known_answer_tol_kg = 0.1;  // the bar
+
+/// The analytic optimum of eq. 41-43 for the free-space requirements.
+staging::StagingResult free_space_optimum(const design::DesignRequirements& req) {
+  staging::StagingProblem sp;
+  sp.payload_kg = req.payload_kg;
+  sp.ideal_velocity_m_s = *req.target.speed_m_s;
+  for (const design::StageRequirement& s : req.stages) {
+    sp.stages.push_back({constants::k_g0_m_s2 * s.isp_vacuum_s, s.structural_ratio});
+  }
+  return staging::min_liftoff_mass_staging(sp);
+}
+
+design::DesignRequirements free_space_requirements(const fs::path& dir) {
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path fixtures = source_dir() / "tests" / "fixtures" / "design";
+  for (const char* f : {"free_space.yaml", "free_space_mission.yaml"}) fs::copy_file(fixtures / f, dir / f);
+  return design::read_requirements(dir / "free_space.yaml");
+}
+
+TEST(DesignKnownAnswer, WithoutGravityDragOrLossesEveryLevelIsTheAnalyticStagingOptimum) {
+  const fs::path dir = fs::temp_directory_path() / "simspace_design_free_space";
+  const design::DesignRequirements req = free_space_requirements(dir);
+  const staging::StagingResult optimum = free_space_optimum(req);
+  ASSERT_EQ(optimum.status, staging::StagingStatus::optimal);
+  const design::DesignResult r = design::run_design(req, dir / "out", [](const std::string&) {});
+  ASSERT_TRUE(r.met) << r.message;
+  for (const design::LevelRecord& rec : r.records) {
+    if (rec.step == "profile") continue;  // sized, not flown: its trajectory step follows
+    EXPECT_NEAR(rec.liftoff_mass_kg, optimum.liftoff_mass_kg, k_known_answer_tol_kg)
+        << "level " << rec.level << " cycle " << rec.cycle << " " << rec.step;
+    EXPECT_NEAR(rec.payload_kg, req.payload_kg, k_known_answer_tol_kg);
+  }
+}
+
+TEST(DesignKnownAnswer, TheProfileStepFromAnUnevenSplitFindsTheAnalyticOptimum) {
+  const fs::path dir = fs::temp_directory_path() / "simspace_design_free_space_split";
+  design::DesignRequirements req = free_space_requirements(dir);
+  req.profile_step = 0.5;
+  const staging::StagingResult optimum = free_space_optimum(req);
+  // Stage 1 10 % heavier and stage 2 10 % lighter than the optimum, structure by the ratios.
+  std::vector<design::StageMasses> m;
+  for (std::size_t j = 0; j < 2; ++j) {
+    const double eps = req.stages[j].structural_ratio;
+    const double mp = optimum.stages[j].propellant_kg * (j == 0 ? 1.1 : 0.9);
+    m.push_back({mp, eps / (1.0 - eps) * mp});
+  }
+  fs::create_directories(dir / "out" / "level3");
+  fs::copy_file(dir / "free_space_mission.yaml", dir / "out" / "mission_template.yaml");
+  {
+    std::ofstream(dir / "out" / "vehicle.yaml") << design::vehicle_text(req, m, req.payload_kg, "test");
+    std::ofstream(dir / "out" / "mission.yaml") << "include: [mission_template.yaml]\n";
+  }
+  design::LevelRecord start;
+  start.stages = m;
+  start.payload_kg = req.payload_kg;
+  design::Level3State state = design::start_level3(req, start);
+  double liftoff = 0.0;
+  for (int cycle = 1; cycle <= 4; ++cycle) {
+    const design::LevelRecord p = design::level3_step(req, dir / "out", cycle, state, [](const std::string&) {},
+                                                      design::Level3Step::profile, 1);
+    liftoff = p.liftoff_mass_kg;
+    std::ofstream(dir / "out" / "vehicle.yaml") << design::vehicle_text(req, state.stages, req.payload_kg, "test");
+  }
+  EXPECT_NEAR(liftoff, optimum.liftoff_mass_kg, k_known_answer_tol_kg);
+  for (std::size_t j = 0; j < 2; ++j) {
+    EXPECT_NEAR(state.stages[j].propellant_kg, optimum.stages[j].propellant_kg, k_known_answer_tol_kg);
+  }
 }
 
 }  // namespace

@@ -213,15 +213,37 @@ std::vector<StageMasses> sized_masses(const DesignRequirements& req, int level,
   return masses_of(req, r.losses->vehicle);
 }
 
+/// A speed target's levels 1 and 2: the analytic staging (eq. 41-43) for that ideal velocity.
+std::vector<StageMasses> analytic_masses(const DesignRequirements& req, const std::vector<double>& eps,
+                                         LevelRecord& rec) {
+  staging::StagingProblem sp;
+  sp.payload_kg = carried_kg(req, req.payload_kg);
+  sp.ideal_velocity_m_s = *req.target.speed_m_s;
+  for (std::size_t j = 0; j < req.stages.size(); ++j) {
+    sp.stages.push_back({k_g0 * req.stages[j].isp_vacuum_s, eps[j]});
+  }
+  const staging::StagingResult s = staging::min_liftoff_mass_staging(sp);
+  check_staging(req, s, std::stoi(rec.level));
+  rec.runs += s.iterations;
+  return masses_of(req, s);
+}
+
 /// Level 1 or 2: the sizing, repeated until the ratios of the stages that drop items settle.
 LevelRecord level_1_or_2(const DesignRequirements& req, int level) {
   const auto t0 = std::chrono::steady_clock::now();
   LevelRecord rec;
   rec.level = std::to_string(level);
   rec.step = level == 1 ? "sizing" : "losses";
-  std::vector<StageMasses> m = sized_masses(req, level, effective_ratios(req, nullptr), rec);
+  if (req.target.speed_m_s) {
+    rec.step = "analytic";
+    if (level == 2) rec.note = "a speed target has no HSTE trajectory: level 2 is the analytic staging";
+  }
+  const auto size = [&](const std::vector<double>& eps) {
+    return req.target.speed_m_s ? analytic_masses(req, eps, rec) : sized_masses(req, level, eps, rec);
+  };
+  std::vector<StageMasses> m = size(effective_ratios(req, nullptr));
   for (int k = 0; k < 8 && !req.items.empty(); ++k) {
-    const std::vector<StageMasses> next = sized_masses(req, level, effective_ratios(req, &m), rec);
+    const std::vector<StageMasses> next = size(effective_ratios(req, &m));
     double moved = 0.0;
     for (std::size_t j = 0; j < m.size(); ++j) {
       moved = std::max(moved, std::abs(next[j].propellant_kg - m[j].propellant_kg));
@@ -259,6 +281,10 @@ OrbitMiss fly_6dof(const DesignRequirements& req, const fs::path& mission_file,
   m.perigee_miss_m = m.perigee_altitude_m - req.target.perigee_altitude_m;
   m.apogee_miss_m = m.apogee_altitude_m - req.target.apogee_altitude_m;
   m.inclination_miss_rad = m.inclination_rad - req.target.inclination_rad;
+  m.speed_m_s = last[sim::column_index("v_inertial")];
+  m.speed_miss_m_s = m.speed_m_s - req.target.speed_m_s.value_or(m.speed_m_s);
+  m.speed_target = req.target.speed_m_s.has_value();
+  if (m.speed_target) m.perigee_miss_m = m.apogee_miss_m = m.inclination_miss_rad = 0.0;
   auto largest = [&](std::string_view column) {
     double v = 0.0;
     for (double x : run.trajectory.column(column)) {
@@ -290,9 +316,11 @@ bool meets(const DesignRequirements& req, const LevelRecord& r) {
   const OrbitMiss& m = r.miss;
   const bool payload = req.objective == DesignObjective::max_payload ||
                        r.payload_kg >= req.payload_kg - req.payload_tolerance_kg;
-  return m.completed && m.largest_miss_m() <= req.target.tolerance_m &&
-         std::abs(m.inclination_miss_rad) <= req.target.inclination_tolerance_rad &&
-         limits_met(req.limits, m) && r.max_violation <= 1.0 && payload;
+  const bool target = req.target.speed_m_s
+                          ? std::abs(m.speed_miss_m_s) <= req.target.speed_tolerance_m_s
+                          : m.largest_miss_m() <= req.target.tolerance_m &&
+                                std::abs(m.inclination_miss_rad) <= req.target.inclination_tolerance_rad;
+  return m.completed && target && limits_met(req.limits, m) && r.max_violation <= 1.0 && payload;
 }
 
 /// Saves a trajectory step's vehicle and mission in level3/cycle<c>_design (as written in dir:
@@ -359,6 +387,7 @@ json record_json(const LevelRecord& r) {
           {"stages", stages}, {"flight_6dof", r.miss.status},
           {"perigee_miss_m", r.miss.perigee_miss_m}, {"apogee_miss_m", r.miss.apogee_miss_m},
           {"inclination_miss_deg", r.miss.inclination_miss_rad / k_deg},
+          {"speed_miss_m_s", r.miss.speed_miss_m_s},
           {"max_dynamic_pressure_pa", r.miss.max_dynamic_pressure_pa},
           {"propellant_left_kg", r.miss.propellant_left_kg},
           {"max_violation", r.max_violation}, {"runs", r.runs}, {"seconds", r.seconds},
@@ -369,11 +398,12 @@ json record_json(const LevelRecord& r) {
 std::string progress_text(const LevelRecord& r, double elapsed_s, double eta_s) {
   const std::string where = r.level == "3" ? fmt::format("level 3 cycle {} {}", r.cycle, r.step)
                                            : fmt::format("level {} ({})", r.level, r.step);
-  const std::string miss = r.miss.completed
-                               ? fmt::format("6-DOF orbit miss {:.2f} km / {:.2f} km / {:.3f} deg",
-                                             r.miss.perigee_miss_m / 1e3, r.miss.apogee_miss_m / 1e3,
-                                             r.miss.inclination_miss_rad / k_deg)
-                               : "6-DOF flight " + r.miss.status;
+  const std::string miss =
+      !r.miss.completed ? "6-DOF flight " + r.miss.status
+      : r.miss.speed_target
+          ? fmt::format("6-DOF speed miss {:.3f} m/s", r.miss.speed_miss_m_s)
+          : fmt::format("6-DOF orbit miss {:.2f} km / {:.2f} km / {:.3f} deg", r.miss.perigee_miss_m / 1e3,
+                        r.miss.apogee_miss_m / 1e3, r.miss.inclination_miss_rad / k_deg);
   return fmt::format("{}: lift-off {:.1f} kg, payload {:.3f} kg, {}, constraint miss {:.3g} x tol, "
                      "{} runs, {:.1f} s elapsed{}{}",
                      where, r.liftoff_mass_kg, r.payload_kg, miss, r.max_violation, r.runs, elapsed_s,
@@ -527,7 +557,12 @@ DesignResult run_design(const DesignRequirements& req, const fs::path& dir,
   }
   const OrbitMiss& m = final_traj->miss;
   res.met = meets(req, *final_traj);
-  if (!res.met) {
+  if (!res.met && m.speed_target) {
+    res.message += fmt::format("; the final design MISSES the target: {}, speed {:.3f} m/s off "
+                               "(tolerance {:.3f} m/s), largest constraint miss {:.3g} x its tolerance",
+                               m.status, m.speed_miss_m_s, req.target.speed_tolerance_m_s,
+                               final_traj->max_violation);
+  } else if (!res.met) {
     res.message += fmt::format("; the final design MISSES the target: {}, perigee {:.2f} km, apogee "
                                "{:.2f} km, inclination {:.3f} deg off (tolerance {:.2f} km, {:.3f} deg)",
                                m.status, m.perigee_miss_m / 1e3, m.apogee_miss_m / 1e3,

@@ -32,6 +32,8 @@ struct OrbitMiss {
   std::string status;
   double perigee_altitude_m = 0.0, apogee_altitude_m = 0.0, inclination_rad = 0.0;
   double perigee_miss_m = 0.0, apogee_miss_m = 0.0, inclination_miss_rad = 0.0;
+  bool speed_target = false;                     ///< the target is a speed (no orbit)
+  double speed_m_s = 0.0, speed_miss_m_s = 0.0;  ///< inertial speed at the end, and its miss
   double max_dynamic_pressure_pa = 0.0;
   double max_axial_load_factor = 0.0;  ///< in g0
   double max_q_alpha_pa_rad = 0.0;

@@ -29,6 +29,12 @@ std::string km(double m) { return fmt::format("{:.6f} km", m / 1e3); }
 /// a quarter of the target's, so the 6-DOF check flight has room.
 std::string orbit_constraints(const TargetOrbit& t, bool inclination) {
   std::string c;
+  if (t.speed_m_s) {
+    // A thousandth of the 6-DOF tolerance: the lift-off mass moves by about m0 / c per m/s.
+    return fmt::format("  - {{name: speed, variable: v_inertial, at: end, equals: {:.10g} m/s, "
+                       "tolerance: {:.6g} m/s, scale: 10 m/s}}\n", *t.speed_m_s,
+                       1e-3 * t.speed_tolerance_m_s);
+  }
   const double a = k_equatorial_radius_m + 0.5 * (t.perigee_altitude_m + t.apogee_altitude_m);
   if (t.apogee_altitude_m - t.perigee_altitude_m < t.tolerance_m) {
     const double e_max = 0.5 * t.tolerance_m / a;

@@ -100,6 +100,15 @@ TrajectoryVariable read_variable(const ConfigNode& n) {
 }
 
 void read_target(const ConfigNode& n, TargetOrbit& t) {
+  if (n.has("speed")) {
+    for (const char* k : {"perigee_altitude", "apogee_altitude", "inclination"}) {
+      if (n.has(k)) fail_at(n.at(k), "give a speed or an orbit, not both");
+    }
+    t.speed_m_s = read_in(n, "speed", r::positive("a speed", Dim::speed, 1e5));
+    t.speed_tolerance_m_s = read_in_or(n, "tolerance", r::positive("a tolerance", Dim::speed),
+                                       t.speed_tolerance_m_s);
+    return;
+  }
   const io::Range alt = r::positive("an orbit altitude", Dim::length, 1e9);
   t.perigee_altitude_m = read_in(n, "perigee_altitude", alt);
   t.apogee_altitude_m = read_in(n, "apogee_altitude", alt);

@@ -56,8 +56,11 @@ struct TrajectoryVariable {
   SourceLocation where;
 };
 
-/// The target orbit.
+/// The target orbit, or (`speed_m_s`) a speed at the end: a free-space or ideal-velocity study
+/// with no orbit (no HSTE trajectory then: levels 1 and 2 are the analytic staging).
 struct TargetOrbit {
+  std::optional<double> speed_m_s;          ///< inertial speed at the end [m/s]
+  double speed_tolerance_m_s = 1.0;         ///< of the 6-DOF flight
   double perigee_altitude_m = 0.0;  ///< above the equatorial radius
   double apogee_altitude_m = 0.0;
   double inclination_rad = 0.0;
