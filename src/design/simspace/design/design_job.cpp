@@ -488,19 +488,70 @@ double OrbitMiss::largest_miss_m() const {
   return std::max(std::abs(perigee_miss_m), std::abs(apogee_miss_m));
 }
 
+namespace {
+
+void copy_template(const DesignRequirements& req, const fs::path& dir) {
+  std::ifstream in(req.mission_template);
+  std::stringstream text;
+  text << in.rdbuf();
+  write_text(dir / "mission_template.yaml",
+             "# The mission template of " + req.file.filename().string() +
+                 " (simspace design): flown by every level's vehicle.yaml.\n" + text.str());
+}
+
+/// Why the written design misses its requirements (empty when it meets them).
+std::string miss_text(const DesignRequirements& req, const LevelRecord& r) {
+  const OrbitMiss& m = r.miss;
+  if (meets(req, r)) return "";
+  if (m.speed_target) {
+    return fmt::format("; the final design MISSES the target: {}, speed {:.3f} m/s off (tolerance "
+                       "{:.3f} m/s), largest constraint miss {:.3g} x its tolerance",
+                       m.status, m.speed_miss_m_s, req.target.speed_tolerance_m_s, r.max_violation);
+  }
+  return fmt::format("; the final design MISSES the target: {}, perigee {:.2f} km, apogee {:.2f} km, "
+                     "inclination {:.3f} deg off (tolerance {:.2f} km, {:.3f} deg), largest "
+                     "constraint miss {:.3g} x its tolerance",
+                     m.status, m.perigee_miss_m / 1e3, m.apogee_miss_m / 1e3,
+                     m.inclination_miss_rad / k_deg, req.target.tolerance_m / 1e3,
+                     req.target.inclination_tolerance_rad / k_deg, r.max_violation);
+}
+
+/// The answer: the best design that meets the requirements, else the last one flown; its
+/// vehicle and mission are copied into `dir`.
+const LevelRecord& written_design(const fs::path& dir, const DesignResult& res,
+                                  const std::optional<LevelRecord>& best) {
+  const LevelRecord* chosen = best ? &*best : nullptr;
+  for (const LevelRecord& r : res.records) {
+    if (r.step == "trajectory" && !best) chosen = &r;
+  }
+  const fs::path from = dir / "level3" / fmt::format("cycle{}_design", chosen->cycle);
+  for (const char* f : {"vehicle.yaml", "mission.yaml"}) {
+    fs::copy_file(from / f, dir / f, fs::copy_options::overwrite_existing);
+  }
+  return *chosen;
+}
+
+void write_summary(const DesignRequirements& req, const fs::path& dir, const DesignResult& res,
+                   const LevelRecord& written) {
+  write_text(dir / "levels.csv", levels_csv(req, res.records));
+  json levels = json::array();
+  for (const LevelRecord& r : res.records) levels.push_back(record_json(r));
+  const json summary = {{"requirements", req.file.string()}, {"name", req.name}, {"met", res.met},
+                        {"message", res.message}, {"levels", levels},
+                        {"six_dof_runs", res.six_dof_runs}, {"seconds", res.seconds},
+                        {"liftoff_mass_kg", written.liftoff_mass_kg}, {"final_cycle", res.final_cycle},
+                        {"payload_kg", written.payload_kg}};
+  write_text(dir / "summary.json", summary.dump(2) + "\n");
+}
+
+}  // namespace
+
 DesignResult run_design(const DesignRequirements& req, const fs::path& dir,
                         const DesignProgress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   DesignResult res;
   fs::create_directories(dir / "level3");
-  {
-    std::ifstream in(req.mission_template);
-    std::stringstream text;
-    text << in.rdbuf();
-    write_text(dir / "mission_template.yaml",
-               "# The mission template of " + req.file.filename().string() +
-                   " (simspace design): flown by every level's vehicle.yaml.\n" + text.str());
-  }
+  copy_template(req, dir);
   double level3_start_s = -1.0;
   // The ETA of level 3: the mean time of its cycles so far times the cycles and rounds that
   // may still come (an upper bound: the cycles usually settle sooner).
@@ -529,9 +580,7 @@ DesignResult run_design(const DesignRequirements& req, const fs::path& dir,
   // pass (the full model), the profile corrected by the first pass's payload bias.
   int cycle = 1;
   bool settled = false;
-  for (; cycle <= req.max_cycles && !settled; ++cycle) {
-    settled = run.cycle(cycle, 1, req.payload_kg);
-  }
+  for (; cycle <= req.max_cycles && !settled; ++cycle) settled = run.cycle(cycle, 1, req.payload_kg);
   res.message = settled ? fmt::format("the design settled in cycle {}: no stage mass moves more "
                                       "than {:.3g} kg", cycle - 1, req.mass_tolerance_kg)
                         : fmt::format("the design did not settle in {} cycles", req.max_cycles);
@@ -539,46 +588,16 @@ DesignResult run_design(const DesignRequirements& req, const fs::path& dir,
   for (int round = 0; round < req.full_rounds && req.level3.size() > 1; ++round, ++cycle) {
     if (run.final_round(cycle, round == req.full_rounds - 1)) break;
   }
-  const std::optional<LevelRecord>& best = run.best;
-  // vehicle.yaml is the one the last trajectory step flew (written before it).
-  // The answer: the best design that meets the requirements, else the last one flown.
-  const LevelRecord* final_traj = best ? &*best : nullptr;
-  for (const LevelRecord& r : res.records) {
-    if (r.step == "trajectory" && !best) final_traj = &r;
+  const LevelRecord& written = written_design(dir, res, run.best);
+  if (run.best) {
+    res.message += fmt::format("; the design of cycle {} is written (lift-off {:.1f} kg)",
+                               written.cycle, written.liftoff_mass_kg);
   }
-  if (best) {
-    res.message += fmt::format("; the design of cycle {} is written (lift-off {:.1f} kg)", best->cycle,
-                               best->liftoff_mass_kg);
-  }
-  res.final_cycle = final_traj->cycle;
-  const fs::path chosen = dir / "level3" / fmt::format("cycle{}_design", final_traj->cycle);
-  for (const char* f : {"vehicle.yaml", "mission.yaml"}) {
-    fs::copy_file(chosen / f, dir / f, fs::copy_options::overwrite_existing);
-  }
-  const OrbitMiss& m = final_traj->miss;
-  res.met = meets(req, *final_traj);
-  if (!res.met && m.speed_target) {
-    res.message += fmt::format("; the final design MISSES the target: {}, speed {:.3f} m/s off "
-                               "(tolerance {:.3f} m/s), largest constraint miss {:.3g} x its tolerance",
-                               m.status, m.speed_miss_m_s, req.target.speed_tolerance_m_s,
-                               final_traj->max_violation);
-  } else if (!res.met) {
-    res.message += fmt::format("; the final design MISSES the target: {}, perigee {:.2f} km, apogee "
-                               "{:.2f} km, inclination {:.3f} deg off (tolerance {:.2f} km, {:.3f} deg)",
-                               m.status, m.perigee_miss_m / 1e3, m.apogee_miss_m / 1e3,
-                               m.inclination_miss_rad / k_deg, req.target.tolerance_m / 1e3,
-                               req.target.inclination_tolerance_rad / k_deg);
-  }
+  res.final_cycle = written.cycle;
+  res.met = meets(req, written);
+  res.message += miss_text(req, written);
   res.seconds = seconds_since(t0);
-  write_text(dir / "levels.csv", levels_csv(req, res.records));
-  json levels = json::array();
-  for (const LevelRecord& r : res.records) levels.push_back(record_json(r));
-  json summary = {{"requirements", req.file.string()}, {"name", req.name}, {"met", res.met},
-                  {"message", res.message}, {"levels", levels},
-                  {"six_dof_runs", res.six_dof_runs}, {"seconds", res.seconds},
-                  {"liftoff_mass_kg", final_traj->liftoff_mass_kg}, {"final_cycle", res.final_cycle},
-                  {"payload_kg", final_traj->payload_kg}};
-  write_text(dir / "summary.json", summary.dump(2) + "\n");
+  write_summary(req, dir, res, written);
   return res;
 }
 

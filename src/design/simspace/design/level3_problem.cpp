@@ -204,6 +204,22 @@ void apply_optimum(const DesignRequirements& req, const io::MissionProblem& p,
   }
 }
 
+/// Solves `p`; when that does not converge, once more with a ten times larger difference step
+/// (a 6-DOF flight's small kinks, docs/optimization.md "Level 3", can stall SLSQP at the finer
+/// one), keeping the better result. `simulations` counts both solves.
+trajopt::MissionNlpResult solve_with_retry(const io::MissionProblem& p) {
+  trajopt::MissionNlpResult first = trajopt::solve_mission_nlp(p.nlp, p.options, {});
+  if (first.converged) return first;
+  trajopt::MissionNlpOptions retry = p.options;
+  retry.inner.differences.relative_step *= 10.0;
+  trajopt::MissionNlpResult second = trajopt::solve_mission_nlp(p.nlp, retry, {});
+  const int total = first.simulations + second.simulations;
+  trajopt::MissionNlpResult& kept =
+      second.converged || second.best.max_violation < first.best.max_violation ? second : first;
+  kept.simulations = total;
+  return std::move(kept);
+}
+
 }  // namespace
 
 Level3State start_level3(const DesignRequirements& req, const LevelRecord& level2) {
@@ -270,21 +286,7 @@ LevelRecord level3_step(const DesignRequirements& req, const fs::path& dir, int 
     state.problem = io::load_mission_problem(root, file);
     root.require_all_used();
     if (cycle == 1 && k == 0 && traj) check_effects(req, *state.problem);
-    state.last = trajopt::solve_mission_nlp(state.problem->nlp, state.problem->options, {});
-    if (!state.last.converged) {
-      // Once more with a ten times larger difference step: a 6-DOF flight's small kinks
-      // (docs/optimization.md, "Level 3") can stall SLSQP at the finer one.
-      trajopt::MissionNlpOptions retry = state.problem->options;
-      retry.inner.differences.relative_step *= 10.0;
-      const int spent = state.last.simulations;
-      trajopt::MissionNlpResult second = trajopt::solve_mission_nlp(state.problem->nlp, retry, {});
-      second.simulations += spent;
-      if (second.converged || second.best.max_violation < state.last.best.max_violation) {
-        state.last = std::move(second);
-      } else {
-        state.last.simulations += second.simulations - spent;
-      }
-    }
+    state.last = solve_with_retry(*state.problem);
     io::write_mission_optimisation(*state.problem, state.last, dir / "level3" / stem);
     apply_optimum(req, *state.problem, state.last.values_si, step, state);
     rec.runs += state.last.simulations;
