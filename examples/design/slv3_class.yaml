@@ -51,4 +51,4 @@ level3:
     set:
       phases[8].integrator: {step: 0.05 s}
     solver: {difference_step: 1e-6}
-cycles: {max: 16, mass_tolerance: 50 kg, profile_step: 0.2}
+cycles: {max: 16, mass_tolerance: 50 kg, profile_step: 0.2, full_rounds: 1}

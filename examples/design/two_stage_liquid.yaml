@@ -34,4 +34,7 @@ level3:
       simulation.integrator: {method: rk4, step: 0.1 s}
       simulation.event_tolerance: 1e-9 s
   - dof: 6
-cycles: {max: 8, mass_tolerance: 20 kg, payload_tolerance: 1 kg, profile_step: 0.2}
+# joint: false: with the joint step the 6-DOF pass carried 969 kg where the 3-DOF one carried
+# 1,000 kg (a 3 % bias the re-sizing did not close in two rounds; measured), and the design of
+# cycle 1 (87,051 kg) was written; without it, 86,611 kg.
+cycles: {max: 8, mass_tolerance: 20 kg, payload_tolerance: 1 kg, profile_step: 0.2, joint: false}

@@ -78,3 +78,20 @@ TEST(Level3Problem, TheProfileMovesEachStagesDryMassWithItsPropellantAndMinimise
 
 }  // namespace
 }  // namespace simspace::design
+
+namespace simspace::design {
+namespace {
+
+TEST(Level3Problem, TheJointStepFreesTheTrajectoryAndTheLoadsTogetherAgainstTheWholeOrbit) {
+  const DesignRequirements r = requirements(400e3, 400e3);
+  const std::string t = level3_problem_text(r, r.level3[0], state_of(r), "m.yaml", Level3Step::joint);
+  EXPECT_TRUE(has(t, "pitch_kick"));                               // V'
+  EXPECT_TRUE(has(t, "vehicle.stages[1].propellant.mass"));        // V''
+  EXPECT_FALSE(has(t, "name: payload,"));                          // held at the requirement
+  EXPECT_TRUE(has(t, "\"vehicle.items[0].mass\": 100 kg"));
+  EXPECT_TRUE(has(t, "objective: {minimise: mass, at: start"));
+  EXPECT_TRUE(has(t, "variable: orbit_i"));                        // the azimuth is free again
+}
+
+}  // namespace
+}  // namespace simspace::design

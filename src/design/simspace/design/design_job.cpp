@@ -448,6 +448,20 @@ struct Level3Run {
     return moved;
   }
 
+  /// Both algorithms at once on the first pass (V' and V'' in one NLP, the profile's
+  /// objective), from where the cycles left them; writes the new vehicle.
+  void joint(int cycle) {
+    const std::vector<StageMasses> before = state.stages;
+    if (req.objective == DesignObjective::min_liftoff_mass) state.payload_kg = req.payload_kg;
+    LevelRecord j = level3_step(req, dir, cycle, state, progress, Level3Step::joint, 1);
+    res.six_dof_runs += state.six_dof_runs_last;
+    j.miss.status = fmt::format("not flown: stage masses moved by up to {:.2f} kg",
+                                largest_mass_change(state.stages, before));
+    record(j);
+    write_text(dir / "vehicle.yaml",
+               vehicle_text(req, state.stages, state.payload_kg, fmt::format("level 3 cycle {}", cycle)));
+  }
+
   /// One cycle on the first pass; true when it settled (masses still, payload carried).
   bool cycle(int cycle, std::size_t passes, double payload_kg) {
     const LevelRecord traj = trajectory(cycle, passes);
@@ -458,19 +472,31 @@ struct Level3Run {
   }
 
   /// A round with every pass. Done when the full model carries the payload to within its
-  /// tolerance; otherwise the profile is sized for the payload plus what the first pass
-  /// over-estimates it by (the first pass's payload minus the last's, both converged), and
-  /// cycled on the first pass. The best design met so far stays the answer either way.
+  /// tolerance. Otherwise the profile is sized, on the first pass, for the payload that should
+  /// make the full model carry the required one: the first round corrects by the first pass's
+  /// bias (its payload minus the last pass's, both converged), later rounds by the secant
+  /// through the (sized for, carried) pairs of the rounds so far. The best design met so far
+  /// stays the answer either way.
   bool final_round(int& cycle, bool last) {
     const LevelRecord traj = trajectory(cycle, req.level3.size());
     if (last || req.objective == DesignObjective::max_payload ||
         std::abs(traj.payload_kg - req.payload_kg) <= req.payload_tolerance_kg) {
       return true;
     }
-    const double bias = state.pass_converged.front() && state.pass_converged.back()
-                            ? state.pass_payload_kg.front() - state.pass_payload_kg.back()
-                            : 0.0;
-    const double sized_for = req.payload_kg + bias + 0.5 * req.payload_tolerance_kg;
+    rounds.emplace_back(sized_for, traj.payload_kg);
+    const double aim = req.payload_kg + 0.5 * req.payload_tolerance_kg;
+    double slope = 1.0;  // carried per kg sized for
+    if (rounds.size() >= 2) {
+      const auto& [s0, p0] = rounds[rounds.size() - 2];
+      const auto& [s1, p1] = rounds.back();
+      if (s1 != s0) slope = std::clamp((p1 - p0) / (s1 - s0), 0.5, 2.0);
+      sized_for = s1 + (aim - p1) / slope;
+    } else {
+      const double bias = state.pass_converged.front() && state.pass_converged.back()
+                              ? state.pass_payload_kg.front() - state.pass_payload_kg.back()
+                              : 0.0;
+      sized_for = aim + bias;
+    }
     progress(fmt::format("  the full model carries {:.3f} kg: the profile is sized for {:.3f} kg on "
                          "the first pass", traj.payload_kg, sized_for));
     for (int k = 0; k < req.max_cycles; ++k) {
@@ -479,6 +505,10 @@ struct Level3Run {
     }
     return false;
   }
+
+  /// The payload the vehicle was last sized for, and per full round (sized for, carried).
+  double sized_for = 0.0;
+  std::vector<std::pair<double, double>> rounds;
 };
 
 }  // namespace
@@ -575,7 +605,7 @@ DesignResult run_design(const DesignRequirements& req, const fs::path& dir,
   }
   Level3State state = start_level3(req, res.records.back());
   level3_start_s = seconds_since(t0);
-  Level3Run run{req, dir, progress, res, state, {}, record};
+  Level3Run run{req, dir, progress, res, state, {}, record, req.payload_kg, {}};
   // Cycles on the first pass (the fast model) until the design settles, then rounds with every
   // pass (the full model), the profile corrected by the first pass's payload bias.
   int cycle = 1;
@@ -584,6 +614,7 @@ DesignResult run_design(const DesignRequirements& req, const fs::path& dir,
   res.message = settled ? fmt::format("the design settled in cycle {}: no stage mass moves more "
                                       "than {:.3g} kg", cycle - 1, req.mass_tolerance_kg)
                         : fmt::format("the design did not settle in {} cycles", req.max_cycles);
+  if (req.joint) run.joint(cycle++);
   // Every round ends with the full model's flight: the last one only verifies.
   for (int round = 0; round < req.full_rounds && req.level3.size() > 1; ++round, ++cycle) {
     if (run.final_round(cycle, round == req.full_rounds - 1)) break;

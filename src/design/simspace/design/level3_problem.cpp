@@ -89,9 +89,10 @@ std::string payload_variable(const DesignRequirements& req, const Level3State& s
       p, req.payload_lower_kg, std::max(req.payload_upper_kg, 2.0 * p), std::max(1.0, 0.1 * p));
 }
 
-/// V': the payload and the template's free values.
-std::string trajectory_variables(const DesignRequirements& req, const Level3State& s) {
-  std::string t = payload_variable(req, s);
+/// V': the payload (when `with_payload`) and the template's free values.
+std::string trajectory_variables(const DesignRequirements& req, const Level3State& s,
+                                 bool with_payload = true) {
+  std::string t = with_payload ? payload_variable(req, s) : "";
   for (std::size_t i = 0; i < req.trajectory.size(); ++i) {
     const TrajectoryVariable& v = req.trajectory[i];
     t += fmt::format("  - {{name: {}, key: {}, lower: {}, upper: {}", v.name, quoted(v.key), v.lower,
@@ -106,8 +107,9 @@ std::string trajectory_variables(const DesignRequirements& req, const Level3Stat
 /// V'': each stage's propellant change d_j (offset mode), its dry mass moving by
 /// eps_j / (1 - eps_j) d_j with it (the structural ratio of the requirements); with
 /// max_payload also the payload.
-std::string profile_variables(const DesignRequirements& req, const Level3State& s) {
-  std::string t = req.objective == DesignObjective::max_payload ? payload_variable(req, s) : "";
+std::string profile_variables(const DesignRequirements& req, const Level3State& s,
+                              bool with_payload = true) {
+  std::string t = with_payload && req.objective == DesignObjective::max_payload ? payload_variable(req, s) : "";
   for (std::size_t j = 0; j < req.stages.size(); ++j) {
     const double eps = req.stages[j].structural_ratio;
     const double mp = s.stages[j].propellant_kg;
@@ -197,6 +199,9 @@ void apply_optimum(const DesignRequirements& req, const io::MissionProblem& p,
   }
   std::size_t i = 0;
   if (req.objective == DesignObjective::max_payload) state.payload_kg = x[i++];
+  if (step == Level3Step::joint) {
+    for (std::size_t k = 0; k < req.trajectory.size(); ++k, ++i) state.initial[k] = value_text(p, i, x[i]);
+  }
   for (std::size_t j = 0; j < req.stages.size(); ++j, ++i) {
     const double eps = req.stages[j].structural_ratio;
     state.stages[j].propellant_kg += x[i];
@@ -233,11 +238,13 @@ Level3State start_level3(const DesignRequirements& req, const LevelRecord& level
 std::string level3_problem_text(const DesignRequirements& req, const Level3Pass& pass,
                                 const Level3State& state, const std::string& mission, Level3Step step) {
   const bool traj = step == Level3Step::trajectory;
+  const bool joint = step == Level3Step::joint;
   std::string t = fmt::format(
       "# Level 3 of {} (simspace design, docs/design.md), {}: {} on the full simulator,\n"
       "# {}-DOF. `simspace optimize` solves this file alone.\nmission: {}\nruns:\n  dof: {}\n",
       req.file.filename().string(),
-      traj ? "Alg(J', C', V'), the trajectory" : "Alg(J'', C'', V''), the profile",
+      traj ? "Alg(J', C', V'), the trajectory"
+           : joint ? "the trajectory and the profile at once" : "Alg(J'', C'', V''), the profile",
       traj ? "maximum payload to the target orbit"
            : (req.objective == DesignObjective::min_liftoff_mass ? "minimum lift-off mass for the payload"
                                                                   : "maximum payload for the lift-off mass"),
@@ -248,10 +255,14 @@ std::string level3_problem_text(const DesignRequirements& req, const Level3Pass&
     set.emplace_back("vehicle.items[0].mass", fmt::format("{:.10g} kg", state.payload_kg));
   }
   if (!set.empty()) t += "  set:\n" + map_text(set, "    ");
-  t += "design_variables:\n" + (traj ? trajectory_variables(req, state) : profile_variables(req, state));
+  const bool max_payload = req.objective == DesignObjective::max_payload;
+  t += "design_variables:\n" +
+       (traj    ? trajectory_variables(req, state)
+        : joint ? trajectory_variables(req, state, max_payload) + profile_variables(req, state, false)
+                : profile_variables(req, state));
   const bool min_mass = !traj && req.objective == DesignObjective::min_liftoff_mass;
   t += min_mass ? "objective: {minimise: mass, at: start, scale: 100 kg}\n" : "objective: {maximise: payload}\n";
-  t += "constraints:\n" + orbit_constraints(req.target, traj) + limit_constraints(req.limits);
+  t += "constraints:\n" + orbit_constraints(req.target, traj || joint) + limit_constraints(req.limits);
   if (!traj && req.objective == DesignObjective::max_payload) {
     t += fmt::format("  - {{name: liftoff_mass, variable: mass, at: start, equals: {:.10g} kg, "
                      "tolerance: 0.5 kg, scale: 100 kg}}\n", req.liftoff_mass_kg);
@@ -267,7 +278,7 @@ LevelRecord level3_step(const DesignRequirements& req, const fs::path& dir, int 
   LevelRecord rec;
   rec.level = "3";
   rec.cycle = cycle;
-  rec.step = traj ? "trajectory" : "profile";
+  rec.step = traj ? "trajectory" : step == Level3Step::joint ? "joint" : "profile";
   rec.stages = state.stages;
   state.six_dof_runs_last = 0;
   state.pass_payload_kg.clear();
@@ -277,7 +288,7 @@ LevelRecord level3_step(const DesignRequirements& req, const fs::path& dir, int 
     const std::string stem = fmt::format("cycle{}_{}{}", cycle, rec.step, k + 1);
     const fs::path file = dir / "level3" / (stem + ".yaml");
     const std::string text = level3_problem_text(
-        req, pass, state, traj ? "../mission_template.yaml" : "../mission.yaml", step);
+        req, pass, state, step == Level3Step::profile ? "../mission.yaml" : "../mission_template.yaml", step);
     {
       std::ofstream out(file);
       out << text;

@@ -32,6 +32,7 @@ struct Level3State {
 enum class Level3Step {
   trajectory,  ///< Alg(J', C', V'): the payload and the template's free values, maximum payload
   profile,     ///< Alg(J'', C'', V''): the stage propellant loads, minimum lift-off mass
+  joint,       ///< both at once: V' and V'' in one NLP (the objective of the profile)
 };
 
 /// The state level 3 starts from: level 2's design, the template's trajectory values.

@@ -253,6 +253,7 @@ DesignRequirements read_requirements(const std::filesystem::path& file) {
     d.max_cycles = c->get_or<int>("max", d.max_cycles);
     if (d.max_cycles < 1) fail_at(c->at("max"), "expected at least one cycle");
     d.full_rounds = c->get_or<int>("full_rounds", d.full_rounds);
+    d.joint = c->get_or<bool>("joint", d.joint);
     if (d.full_rounds < 1 || d.full_rounds > 10) fail_at(c->at("full_rounds"), "expected 1 to 10 rounds");
     d.mass_tolerance_kg = read_in_or(*c, "mass_tolerance", r::positive("a mass", Dim::mass),
                                      d.mass_tolerance_kg);

@@ -118,6 +118,9 @@ struct DesignRequirements {
   /// Rounds with every level-3 pass after the cycles on the first (each a trajectory step on
   /// the full model, then, if it misses the payload, the profile re-sized and cycled again).
   int full_rounds = 2;
+  /// After the cycles, one NLP over V' and V'' together on the first pass (the simultaneous
+  /// form of the same problem), before the full rounds.
+  bool joint = true;
   /// The profile step moves each stage's propellant by at most this fraction per cycle.
   double profile_step = 0.15;
   SourceLocation target_where, stages_where;  ///< for messages about the whole target or stages
