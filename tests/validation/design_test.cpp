@@ -221,3 +221,36 @@ TEST(DesignKnownAnswer, TheProfileStepFromAnUnevenSplitFindsTheAnalyticOptimum) 
 
 }  // namespace
 }  // namespace simspace::testing
+
+namespace simspace::testing {
+namespace {
+
+/// The corpus's small two-stage design with `threads` threads per gradient.
+design::DesignResult small_design(int threads) {
+  const fs::path dir = fs::temp_directory_path() / ("simspace_design_threads_" + std::to_string(threads));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path base = source_dir() / "tests" / "corpus" / "base";
+  fs::copy_file(base / "design_mission.yaml", dir / "design_mission.yaml");
+  std::ifstream in(base / "design.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string pass = "  - {dof: 3}";
+  text.replace(text.find(pass), pass.size(), "  - {dof: 3, solver: {threads: " + std::to_string(threads) + "}}");
+  std::ofstream(dir / "design.yaml") << text;
+  return design::run_design(design::read_requirements(dir / "design.yaml"), dir / "out",
+                            [](const std::string&) {});
+}
+
+TEST(DesignThreads, OneAndTwoThreadsGiveTheSameDesignBitForBit) {
+  const design::DesignResult one = small_design(1);
+  const design::DesignResult two = small_design(2);
+  ASSERT_EQ(one.records.size(), two.records.size());
+  for (std::size_t i = 0; i < one.records.size(); ++i) {
+    EXPECT_EQ(one.records[i].liftoff_mass_kg, two.records[i].liftoff_mass_kg) << i;
+    EXPECT_EQ(one.records[i].payload_kg, two.records[i].payload_kg) << i;
+    EXPECT_EQ(one.records[i].runs, two.records[i].runs) << i;
+  }
+}
+
+}  // namespace
+}  // namespace simspace::testing
