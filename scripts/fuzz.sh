@@ -22,12 +22,14 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends \
     "${missing[@]}" >/dev/null
 fi
-"$root/scripts/setup.sh" fuzz fuzz_mission fuzz_run
+"$root/scripts/setup.sh" fuzz fuzz_mission fuzz_run fuzz_requirements
 
 build="$root/build/fuzz"
 seeds="$build/seeds"
-rm -rf "$seeds" "$build/corpus_mission" "$build/corpus_run"
-mkdir -p "$seeds" "$build/corpus_mission" "$build/corpus_run" "$build/findings"
+rm -rf "$seeds" "$build/seeds_requirements" "$build/corpus_mission" "$build/corpus_run" \
+  "$build/corpus_requirements"
+mkdir -p "$seeds" "$build/seeds_requirements" "$build/corpus_mission" "$build/corpus_run" \
+  "$build/corpus_requirements" "$build/findings"
 # Seeds: every example mission (read from its own folder) and the base of the input corpus.
 while IFS= read -r file; do
   grep -q '^phases:' "$file" || continue
@@ -35,6 +37,12 @@ while IFS= read -r file; do
   { echo "#dir=$dir"; cat "$file"; } >"$seeds/$(echo "${file#"$root"/}" | tr '/' '_')"
 done < <(find "$root/examples" -name '*.yaml' | sort)
 cp "$root/tests/corpus/base/mission.yaml" "$seeds/corpus_base.yaml"
+# Requirements seeds: the design examples and the corpus's (read from their own folders).
+for file in "$root"/examples/design/slv3_class.yaml "$root"/examples/design/two_stage_liquid.yaml \
+            "$root"/tests/corpus/base/design.yaml; do
+  dir="$(dirname "${file#"$root"/}")"
+  { echo "#dir=$dir"; cat "$file"; } >"$build/seeds_requirements/$(basename "$file")"
+done
 
 cd "$build"
 export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=0"
@@ -45,4 +53,7 @@ echo "fuzz: fuzz_mission for ${seconds_mission} s" >&2
 ./fuzz/fuzz_mission "${common[@]}" -max_total_time="$seconds_mission" corpus_mission "$seeds"
 echo "fuzz: fuzz_run for ${seconds_run} s" >&2
 ./fuzz/fuzz_run "${common[@]}" -max_total_time="$seconds_run" corpus_run "$seeds" corpus_mission
+echo "fuzz: fuzz_requirements for ${seconds_run} s" >&2
+./fuzz/fuzz_requirements "${common[@]}" -max_total_time="$seconds_run" corpus_requirements \
+  "$build/seeds_requirements"
 echo "fuzz: no crash, timeout or out-of-memory" >&2

@@ -222,7 +222,10 @@ void read_stages(const ConfigNode& root, DesignRequirements& d) {
 std::string motor_name(const StageRequirement& s) { return s.name + "_motor"; }
 
 DesignRequirements read_requirements(const std::filesystem::path& file) {
-  const ConfigNode root = io::load_config(file);
+  return read_requirements(io::load_config(file), file);
+}
+
+DesignRequirements read_requirements(const ConfigNode& root, const std::filesystem::path& file) {
   DesignRequirements d;
   d.file = file;
   d.name = root.get_or("name", file.stem().string());
@@ -234,9 +237,6 @@ DesignRequirements read_requirements(const std::filesystem::path& file) {
   read_stages(root, d);
   const ConfigNode& mission = root.at("mission", "the mission template (a mission file)");
   d.mission_template = std::filesystem::absolute(mission.as_path());
-  if (!std::filesystem::exists(d.mission_template)) {
-    fail_at(mission, "no such file: " + d.mission_template.string());
-  }
   std::set<std::string> names{"payload"};
   for (const ConfigNode& v : root.at("trajectory", "level 3's free trajectory values").items()) {
     d.trajectory.push_back(read_variable(v));
@@ -264,6 +264,9 @@ DesignRequirements read_requirements(const std::filesystem::path& file) {
                                 d.profile_step);
   }
   root.require_all_used();
+  if (!std::filesystem::exists(d.mission_template)) {
+    fail_at(mission, "no such file: " + d.mission_template.string());
+  }
   return d;
 }
 

@@ -129,6 +129,9 @@ struct DesignRequirements {
 /// Reads a requirements file (docs/design.md). Every key must be known; throws InputError.
 DesignRequirements read_requirements(const std::filesystem::path& file);
 
+/// The same from a tree already loaded from `file` (the fuzzer's entry).
+DesignRequirements read_requirements(const io::ConfigNode& root, const std::filesystem::path& file);
+
 /// The name of stage `s`'s motor in the written vehicle.
 std::string motor_name(const StageRequirement& s);
 
