@@ -29,6 +29,18 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double k_deg = constants::k_deg;
+
+// A whole design flies thousands of runs: about 30 times slower under AddressSanitizer (the
+// liquid example took 636 s there, measured), too slow for the sanitizer pass of the suite.
+// These tests run in the other builds; the known answers and the corpus's small design run
+// in every build.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool k_whole_designs = false;
+#else
+constexpr bool k_whole_designs = true;
+#endif
+#define SIMSPACE_SKIP_UNDER_SANITIZER() \
+  if (!k_whole_designs) GTEST_SKIP() << "a whole design: run in the release build"
 // The acceptance band for the written design flown in 6-DOF.
 constexpr double k_orbit_tol_m = 2000.0;
 constexpr double k_inclination_tol_rad = 0.05 * k_deg;
@@ -79,6 +91,7 @@ void expect_on_target(const Designed& d, const Flown& f) {
 }
 
 TEST(DesignSlv3Class, TheWrittenDesignReachesTheOrbitIn6DofWhereLevel1sMissesIt) {
+  SIMSPACE_SKIP_UNDER_SANITIZER();
   const Designed d = design_example("slv3_class");
   ASSERT_TRUE(d.result.met) << d.result.message;
   expect_on_target(d, fly(d.dir / "mission.yaml"));
@@ -133,6 +146,7 @@ TEST(DesignSlv3Class, TheWrittenDesignReachesTheOrbitIn6DofWhereLevel1sMissesIt)
 }
 
 TEST(DesignTwoStageLiquid, TheWrittenDesignReachesTheOrbitIn6DofWithItsPropellantReserve) {
+  SIMSPACE_SKIP_UNDER_SANITIZER();
   const Designed d = design_example("two_stage_liquid");
   ASSERT_TRUE(d.result.met) << d.result.message;
   const Flown f = fly(d.dir / "mission.yaml");
@@ -242,6 +256,7 @@ design::DesignResult small_design(int threads) {
 }
 
 TEST(DesignThreads, OneAndTwoThreadsGiveTheSameDesignBitForBit) {
+  SIMSPACE_SKIP_UNDER_SANITIZER();
   const design::DesignResult one = small_design(1);
   const design::DesignResult two = small_design(2);
   ASSERT_EQ(one.records.size(), two.records.size());
