@@ -99,15 +99,13 @@ hste::SizingStudy hste_study(const DesignRequirements& req, int level, double pa
   study.staging.payload_kg = payload_total_kg;
   study.staging.ideal_velocity_m_s = req.hste.first_ideal_velocity_m_s;
   hste::StudyTrajectory tr;
-  double d_max = 0.0;
-  for (const StageRequirement& s : req.stages) d_max = std::max(d_max, s.diameter_m);
   for (std::size_t j = 0; j < req.stages.size(); ++j) {
     const StageRequirement& s = req.stages[j];
     study.staging.stages.push_back({k_g0 * s.isp_vacuum_s, eps[j]});
     hste::StudyStage st;
     st.isp_sl_s = s.isp_sea_level_s;
     st.thrust = {hste::StudyThrust::Kind::thrust_to_weight, s.thrust_to_weight};
-    st.reference_area_m2 = 0.25 * 3.141592653589793 * d_max * d_max;
+    st.reference_area_m2 = reference_area_m2(req);
     st.drag_coefficient = s.drag_coefficient;
     tr.stages.push_back(st);
   }
@@ -130,7 +128,9 @@ hste::SizingStudy hste_study(const DesignRequirements& req, int level, double pa
   }
   tr.flight_path_rad = 0.0;
   tr.level2.mass_tol_kg = 0.1;
-  tr.level2.relaxation = 0.5;  // four-stage vehicles oscillate at 1 (measured on slv3_class.yaml)
+  // Under-relaxed and longer than the defaults (1, 30): at those the SLV-3-class sizing stopped
+  // on 30 iterations without settling. It still does not converge there (docs/design.md).
+  tr.level2.relaxation = 0.5;
   tr.level2.max_iterations = 60;
   study.trajectory = tr;
   return study;
@@ -214,8 +214,8 @@ std::vector<StageMasses> sized_masses(const DesignRequirements& req, int level,
 }
 
 /// A speed target's levels 1 and 2: the analytic staging (eq. 41-43) for that ideal velocity.
-std::vector<StageMasses> analytic_masses(const DesignRequirements& req, const std::vector<double>& eps,
-                                         LevelRecord& rec) {
+std::vector<StageMasses> analytic_masses(const DesignRequirements& req, int level,
+                                         const std::vector<double>& eps, LevelRecord& rec) {
   staging::StagingProblem sp;
   sp.payload_kg = carried_kg(req, req.payload_kg);
   sp.ideal_velocity_m_s = *req.target.speed_m_s;
@@ -223,7 +223,7 @@ std::vector<StageMasses> analytic_masses(const DesignRequirements& req, const st
     sp.stages.push_back({k_g0 * req.stages[j].isp_vacuum_s, eps[j]});
   }
   const staging::StagingResult s = staging::min_liftoff_mass_staging(sp);
-  check_staging(req, s, std::stoi(rec.level));
+  check_staging(req, s, level);
   rec.runs += s.iterations;
   return masses_of(req, s);
 }
@@ -239,7 +239,7 @@ LevelRecord level_1_or_2(const DesignRequirements& req, int level) {
     if (level == 2) rec.note = "a speed target has no HSTE trajectory: level 2 is the analytic staging";
   }
   const auto size = [&](const std::vector<double>& eps) {
-    return req.target.speed_m_s ? analytic_masses(req, eps, rec) : sized_masses(req, level, eps, rec);
+    return req.target.speed_m_s ? analytic_masses(req, level, eps, rec) : sized_masses(req, level, eps, rec);
   };
   std::vector<StageMasses> m = size(effective_ratios(req, nullptr));
   for (int k = 0; k < 8 && !req.items.empty(); ++k) {
@@ -261,18 +261,16 @@ LevelRecord level_1_or_2(const DesignRequirements& req, int level) {
 
 // ---- Flying a design in 6-DOF ----------------------------------------------------------------
 
-/// Flies `mission_file` in 6-DOF as `simspace run` would; `losses`, if given, receives the
-/// run's velocity losses per phase.
-OrbitMiss fly_6dof(const DesignRequirements& req, const fs::path& mission_file,
-                   std::vector<sim::VelocityLosses>* losses = nullptr) {
+/// Flies `mission_file` in 6-DOF as `simspace run` would.
+OrbitMiss fly_6dof(const DesignRequirements& req, const fs::path& mission_file) {
   const std::vector<std::string> dof{"simulation.dof=6"};
   const io::ConfigNode root = io::load_config(mission_file, dof);
   const io::MissionBuild build = io::build_mission_parts(root);
   const sim::RunResult run = io::fly_mission(build).result;
   OrbitMiss m;
+  m.flown = true;
   m.completed = run.status == sim::RunStatus::completed;
   m.status = sim::to_string(run.status) + (run.message.empty() ? "" : ": " + run.message);
-  if (losses != nullptr) *losses = run.velocity_losses;
   if (run.trajectory.rows.empty()) return m;
   const std::vector<double>& last = run.trajectory.rows.back();
   m.perigee_altitude_m = last[sim::column_index("perigee_altitude")];
@@ -300,13 +298,15 @@ OrbitMiss fly_6dof(const DesignRequirements& req, const fs::path& mission_file,
 }
 
 /// Whether the 6-DOF flight of `m` keeps every limit (within the tolerances level 3 solves
-/// them to: 0.2 % of a maximum, 0.5 kg of the reserve).
+/// them to, level3_problem.hpp).
 bool limits_met(const FlightLimits& l, const OrbitMiss& m) {
-  auto under = [](const std::optional<double>& limit, double v) { return !limit || v <= 1.002 * *limit; };
+  auto under = [](const std::optional<double>& limit, double v) {
+    return !limit || v <= (1.0 + k_limit_relative_tolerance) * *limit;
+  };
   return under(l.max_dynamic_pressure_pa, m.max_dynamic_pressure_pa) &&
          under(l.max_axial_load_factor, m.max_axial_load_factor) &&
          under(l.max_q_alpha_pa_rad, m.max_q_alpha_pa_rad) &&
-         (!l.min_propellant_reserve_kg || m.propellant_left_kg >= *l.min_propellant_reserve_kg - 0.5);
+         (!l.min_propellant_reserve_kg || m.propellant_left_kg >= *l.min_propellant_reserve_kg - k_reserve_tolerance_kg);
 }
 
 /// A design meets the requirements when its 6-DOF flight reaches the orbit within the
@@ -363,7 +363,7 @@ std::string levels_csv(const DesignRequirements& req, const std::vector<LevelRec
     t += fmt::format("{},{},{},{:.3f},{:.3f}", r.level, r.cycle, r.step, r.liftoff_mass_kg, r.payload_kg);
     for (const StageMasses& m : r.stages) t += fmt::format(",{:.3f},{:.3f}", m.propellant_kg, m.structure_kg);
     const OrbitMiss& o = r.miss;
-    if (o.status.rfind("not flown", 0) == 0) {
+    if (!o.flown) {
       t += fmt::format(",not_flown,,,,,,,,,,{:.4g},{},{:.2f}\n", r.max_violation, r.runs, r.seconds);
       continue;
     }
@@ -432,43 +432,29 @@ struct Level3Run {
     return traj;
   }
 
-  /// Alg(J'', C'', V'') on the first pass for `payload_kg` (min_liftoff_mass; max_payload: its
-  /// own); writes the new vehicle. Returns the largest stage-mass move.
-  double profile(int cycle, double payload_kg) {
+  /// A step that re-sizes the vehicle (Alg(J'', C'', V''), or the joint step: V' and V'' at
+  /// once) on the first pass, for `payload_kg` (min_liftoff_mass; max_payload: its own), from
+  /// where the last steps left it; writes the new vehicle. Returns the largest stage-mass move.
+  double resize(int cycle, Level3Step step, double payload_kg) {
     const std::vector<StageMasses> before = state.stages;
     if (req.objective == DesignObjective::min_liftoff_mass) state.payload_kg = payload_kg;
-    LevelRecord prof = level3_step(req, dir, cycle, state, progress, Level3Step::profile, 1);
+    LevelRecord r = level3_step(req, dir, cycle, state, progress, step, 1);
     res.six_dof_runs += state.six_dof_runs_last;
     const double moved = largest_mass_change(state.stages, before);
-    prof.miss.status = fmt::format("not flown: stage masses moved by up to {:.2f} kg", moved);
-    record(prof);
-    if (req.objective == DesignObjective::min_liftoff_mass) state.payload_kg = payload_kg;
+    r.miss.status = fmt::format("not flown: stage masses moved by up to {:.2f} kg", moved);
+    record(r);
     write_text(dir / "vehicle.yaml",
                vehicle_text(req, state.stages, state.payload_kg, fmt::format("level 3 cycle {}", cycle)));
     return moved;
   }
 
-  /// Both algorithms at once on the first pass (V' and V'' in one NLP, the profile's
-  /// objective), from where the cycles left them; writes the new vehicle.
-  void joint(int cycle) {
-    const std::vector<StageMasses> before = state.stages;
-    if (req.objective == DesignObjective::min_liftoff_mass) state.payload_kg = req.payload_kg;
-    LevelRecord j = level3_step(req, dir, cycle, state, progress, Level3Step::joint, 1);
-    res.six_dof_runs += state.six_dof_runs_last;
-    j.miss.status = fmt::format("not flown: stage masses moved by up to {:.2f} kg",
-                                largest_mass_change(state.stages, before));
-    record(j);
-    write_text(dir / "vehicle.yaml",
-               vehicle_text(req, state.stages, state.payload_kg, fmt::format("level 3 cycle {}", cycle)));
-  }
-
   /// One cycle on the first pass; true when it settled (masses still, payload carried).
-  bool cycle(int cycle, std::size_t passes, double payload_kg) {
-    const LevelRecord traj = trajectory(cycle, passes);
+  bool cycle(int cycle) {
+    const LevelRecord traj = trajectory(cycle, 1);
     const bool carried = req.objective == DesignObjective::max_payload ||
                          traj.payload_kg >= req.payload_kg - req.payload_tolerance_kg;
     if (cycle == req.max_cycles && req.level3.size() == 1) return false;
-    return profile(cycle, payload_kg) <= req.mass_tolerance_kg && carried;
+    return resize(cycle, Level3Step::profile, req.payload_kg) <= req.mass_tolerance_kg && carried;
   }
 
   /// A round with every pass. Done when the full model carries the payload to within its
@@ -500,7 +486,7 @@ struct Level3Run {
     progress(fmt::format("  the full model carries {:.3f} kg: the profile is sized for {:.3f} kg on "
                          "the first pass", traj.payload_kg, sized_for));
     for (int k = 0; k < req.max_cycles; ++k) {
-      if (profile(cycle, sized_for) <= req.mass_tolerance_kg) break;
+      if (resize(cycle, Level3Step::profile, sized_for) <= req.mass_tolerance_kg) break;
       (void)trajectory(++cycle, 1);
     }
     return false;
@@ -610,11 +596,11 @@ DesignResult run_design(const DesignRequirements& req, const fs::path& dir,
   // pass (the full model), the profile corrected by the first pass's payload bias.
   int cycle = 1;
   bool settled = false;
-  for (; cycle <= req.max_cycles && !settled; ++cycle) settled = run.cycle(cycle, 1, req.payload_kg);
+  for (; cycle <= req.max_cycles && !settled; ++cycle) settled = run.cycle(cycle);
   res.message = settled ? fmt::format("the design settled in cycle {}: no stage mass moves more "
                                       "than {:.3g} kg", cycle - 1, req.mass_tolerance_kg)
                         : fmt::format("the design did not settle in {} cycles", req.max_cycles);
-  if (req.joint) run.joint(cycle++);
+  if (req.joint) (void)run.resize(cycle++, Level3Step::joint, req.payload_kg);
   // Every round ends with the full model's flight: the last one only verifies.
   for (int round = 0; round < req.full_rounds && req.level3.size() > 1; ++round, ++cycle) {
     if (run.final_round(cycle, round == req.full_rounds - 1)) break;

@@ -28,6 +28,7 @@ namespace simspace::design {
 
 /// A design flown in 6-DOF with the mission template.
 struct OrbitMiss {
+  bool flown = false;      ///< false for a step whose design is sized, not flown
   bool completed = false;
   std::string status;
   double perigee_altitude_m = 0.0, apogee_altitude_m = 0.0, inclination_rad = 0.0;

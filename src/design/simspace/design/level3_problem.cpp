@@ -55,26 +55,26 @@ std::string orbit_constraints(const TargetOrbit& t, bool inclination) {
   return c;
 }
 
+/// A maximum along the path: `limit` in `unit` (its value in it: limit / factor), tolerance
+/// k_limit_relative_tolerance of it, scale a tenth of it.
+std::string max_constraint(const char* name, const char* variable, double limit, double factor,
+                           const char* unit) {
+  const double v = limit / factor;
+  return fmt::format("  - {{name: {}, variable: {}, max: {:.8g}{}, tolerance: {:.6g}{}, scale: {:.6g}{}}}\n",
+                     name, variable, v, unit, k_limit_relative_tolerance * v, unit, 0.1 * v, unit);
+}
+
 std::string limit_constraints(const FlightLimits& l) {
   std::string c;
-  if (l.max_dynamic_pressure_pa) {
-    c += fmt::format("  - {{name: max_q, variable: qbar, max: {:.8g} kPa, tolerance: {:.6g} kPa, "
-                     "scale: {:.6g} kPa}}\n", *l.max_dynamic_pressure_pa / 1e3,
-                     0.002 * *l.max_dynamic_pressure_pa / 1e3, 0.1 * *l.max_dynamic_pressure_pa / 1e3);
-  }
+  if (l.max_dynamic_pressure_pa) c += max_constraint("max_q", "qbar", *l.max_dynamic_pressure_pa, 1e3, " kPa");
   if (l.max_axial_load_factor) {
-    c += fmt::format("  - {{name: max_axial_load, variable: axial_load_factor, max: {:.8g}, "
-                     "tolerance: {:.6g}, scale: {:.6g}}}\n", *l.max_axial_load_factor,
-                     0.002 * *l.max_axial_load_factor, 0.1 * *l.max_axial_load_factor);
+    c += max_constraint("max_axial_load", "axial_load_factor", *l.max_axial_load_factor, 1.0, "");
   }
-  if (l.max_q_alpha_pa_rad) {
-    c += fmt::format("  - {{name: max_q_alpha, variable: q_alpha, max: {:.8g} Pa*rad, tolerance: "
-                     "{:.6g} Pa*rad, scale: {:.6g} Pa*rad}}\n", *l.max_q_alpha_pa_rad,
-                     0.002 * *l.max_q_alpha_pa_rad, 0.1 * *l.max_q_alpha_pa_rad);
-  }
+  if (l.max_q_alpha_pa_rad) c += max_constraint("max_q_alpha", "q_alpha", *l.max_q_alpha_pa_rad, 1.0, " Pa*rad");
   if (l.min_propellant_reserve_kg) {
     c += fmt::format("  - {{name: propellant_reserve, variable: propellant, at: end, min: {:.8g} kg, "
-                     "tolerance: 0.5 kg, scale: 10 kg}}\n", *l.min_propellant_reserve_kg);
+                     "tolerance: {} kg, scale: 10 kg}}\n", *l.min_propellant_reserve_kg,
+                     k_reserve_tolerance_kg);
   }
   return c;
 }
@@ -181,11 +181,9 @@ void check_effects(const DesignRequirements& req, const io::MissionProblem& p) {
   }
 }
 
-/// Design value i of `p` as a quantity in its key's unit (SI when the key has none), exactly.
+/// Design value i of `p` as a quantity in its key's unit, as the optimised mission writes it.
 std::string value_text(const io::MissionProblem& p, std::size_t i, double value_si) {
-  const std::string& u = p.keys[i].keys[0].unit;
-  if (u.empty()) return io::exact_text(value_si, io::si_unit(p.keys[i].dim));
-  return fmt::format("{:.17g} {}", value_si / io::parse_unit(u).factor_to_si, u);
+  return io::quantity_text(value_si, p.keys[i].dim, p.keys[i].keys[0].unit);
 }
 
 /// Carries a step's optimum into the state: V' into the trajectory values and the payload,

@@ -28,6 +28,11 @@ struct Level3State {
   std::vector<bool> pass_converged;             ///< and whether each pass converged
 };
 
+/// The tolerances level 3 solves the limits to, and which a 6-DOF flight's limits are checked
+/// with: a fraction of each maximum, and the propellant reserve's [kg].
+inline constexpr double k_limit_relative_tolerance = 0.002;
+inline constexpr double k_reserve_tolerance_kg = 0.5;
+
 /// Which of the two algorithms a step runs.
 enum class Level3Step {
   trajectory,  ///< Alg(J', C', V'): the payload and the template's free values, maximum payload

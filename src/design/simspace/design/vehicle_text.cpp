@@ -136,11 +136,16 @@ std::string items_text(const DesignRequirements& req, double top_m, double paylo
   return "  items:\n" + item("payload", payload_kg, x, 1.0) + others;
 }
 
+double widest_diameter_m(const DesignRequirements& req) {
+  double d = 0.0;
+  for (const StageRequirement& s : req.stages) d = std::max(d, s.diameter_m);
+  return d;
+}
+
 std::string aero_text(const DesignRequirements& req, const std::vector<StageGeometry>& g,
                       double nose_m) {
-  double d_max = 0.0;
-  for (const StageRequirement& s : req.stages) d_max = std::max(d_max, s.diameter_m);
-  const double area = std::numbers::pi * 0.25 * d_max * d_max;
+  const double d_max = widest_diameter_m(req);
+  const double area = reference_area_m2(req);
   std::string t = "  aerodynamics:\n";
   for (std::size_t k = 0; k < g.size(); ++k) {
     const double base = g[k].base_m;
@@ -158,6 +163,11 @@ std::string aero_text(const DesignRequirements& req, const std::vector<StageGeom
 }
 
 }  // namespace
+
+double reference_area_m2(const DesignRequirements& req) {
+  const double d = widest_diameter_m(req);
+  return 0.25 * std::numbers::pi * d * d;
+}
 
 std::vector<StageMasses> with_fixed_motors(const DesignRequirements& req,
                                            std::vector<StageMasses> stages, double payload_kg) {

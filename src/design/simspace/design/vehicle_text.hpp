@@ -39,6 +39,9 @@ struct StageMasses {
 std::vector<StageMasses> with_fixed_motors(const DesignRequirements& req,
                                            std::vector<StageMasses> stages, double payload_kg);
 
+/// The reference area of the vehicle [m^2]: the cross-section of its widest stage.
+double reference_area_m2(const DesignRequirements& req);
+
 /// The mass of the vehicle at stage `i`'s ignition [kg]: its stages from i up, the items and
 /// the payload.
 double ignition_mass_kg(const std::vector<StageMasses>& stages, std::size_t i,

@@ -75,37 +75,6 @@ double written_objective(const MissionProblem& p, double value) {
   return o.design_variable >= 0 ? value : written(o.value.column, value);
 }
 
-/// The text of an SI value of dimension `dim` in a mission file when no unit was written for
-/// it: angles in degrees, other quantities in SI. Full precision ({} is the shortest decimal
-/// that reads back as the same double).
-std::string quantity_text(double value_si, const Dimension& dim) {
-  if (dim == Dim::angle) {
-    return fmt::format("{} deg", value_si / k_deg);
-  }
-  if (dim == Dim::dimensionless) {
-    return fmt::format("{}", value_si);
-  }
-  if (dim == Dim::frequency) {
-    return fmt::format("{} Hz", value_si);
-  }
-  // The SI unit's spelling, if the unit grammar reads it back; else the plain SI number (which
-  // mission files take as SI).
-  const std::string unit = si_unit(dim);
-  try {
-    (void)parse_unit(unit);
-    return fmt::format("{} {}", value_si, unit);
-  } catch (const InputError&) {
-    return fmt::format("{}", value_si);
-  }
-}
-
-/// The text of an SI value in `unit` (a unit expression the mission file used), at full
-/// precision; quantity_text(value, dim) when `unit` is "".
-std::string quantity_text(double value_si, const Dimension& dim, const std::string& unit) {
-  if (unit.empty()) return quantity_text(value_si, dim);
-  return fmt::format("{} {}", value_si / parse_unit(unit).factor_to_si, unit);
-}
-
 std::string unit_label(const Dimension& dim) {
   if (dim == Dim::angle) return "deg";
   if (dim == Dim::dimensionless) return "1";

@@ -471,6 +471,32 @@ std::string exact_text(double value_si, std::string_view unit) {
                       : fmt::format("{:.17g} {}", value_si, unit);
 }
 
+std::string quantity_text(double value_si, const Dimension& dim) {
+  if (dim == Dim::angle) {
+    return fmt::format("{} deg", value_si / constants::k_deg);
+  }
+  if (dim == Dim::dimensionless) {
+    return fmt::format("{}", value_si);
+  }
+  if (dim == Dim::frequency) {
+    return fmt::format("{} Hz", value_si);
+  }
+  // The SI unit's spelling, if the unit grammar reads it back; else the plain SI number (which
+  // mission files take as SI).
+  const std::string unit = si_unit(dim);
+  try {
+    (void)parse_unit(unit);
+    return fmt::format("{} {}", value_si, unit);
+  } catch (const InputError&) {
+    return fmt::format("{}", value_si);
+  }
+}
+
+std::string quantity_text(double value_si, const Dimension& dim, const std::string& unit) {
+  if (unit.empty()) return quantity_text(value_si, dim);
+  return fmt::format("{} {}", value_si / parse_unit(unit).factor_to_si, unit);
+}
+
 std::string unit_text(std::string_view text, const SourceLocation& where) {
   return std::string(split_quantity(text, where).unit);
 }

@@ -129,6 +129,15 @@ std::string exact_si_unit(std::string_view text, const SourceLocation& where = {
 /// `value_si` at full precision ("{:.17g}") followed by " unit" unless `unit` is empty.
 std::string exact_text(double value_si, std::string_view unit);
 
+/// The text of an SI value of dimension `dim` in a mission file when no unit was written for
+/// it: angles in degrees, other quantities in SI. Full precision ({} is the shortest decimal
+/// that reads back as the same double).
+std::string quantity_text(double value_si, const Dimension& dim);
+
+/// The text of an SI value in `unit` (a unit expression the file used), at full precision;
+/// quantity_text(value, dim) when `unit` is "".
+std::string quantity_text(double value_si, const Dimension& dim, const std::string& unit);
+
 /// Whether a plain number is refused for a quantity of dimension `dim` (docs/units.md, "The
 /// default-SI rule"): dimensions with a plane angle in the numerator (angle, angular rate,
 /// angular acceleration), where degrees and radians are both common and a wrong guess is off by
