@@ -101,3 +101,17 @@ TEST(DesignVehicle, FixedMotorsKeepTheirBurnTimeAndThrustWhenTheLoadsChange) {
 
 }  // namespace
 }  // namespace simspace::design
+
+namespace simspace::design {
+namespace {
+
+TEST(DesignVehicle, AnItemJettisonedWithALowerStageIsNotInTheNextIgnitionMass) {
+  DesignRequirements req = two_stage();
+  req.items = {ItemRequirement{"fairing", 80.0, 2.0, 0}};  // dropped with the booster
+  const std::vector<StageMasses> m{{9000.0, 1588.0}, {2000.0, 272.7}};
+  EXPECT_DOUBLE_EQ(ignition_mass_kg(m, 0, req, 150.0), 9000.0 + 1588.0 + 2000.0 + 272.7 + 150.0 + 80.0);
+  EXPECT_DOUBLE_EQ(ignition_mass_kg(m, 1, req, 150.0), 2000.0 + 272.7 + 150.0);
+}
+
+}  // namespace
+}  // namespace simspace::design

@@ -186,7 +186,10 @@ std::vector<StageMasses> with_fixed_motors(const DesignRequirements& req,
 double ignition_mass_kg(const std::vector<StageMasses>& stages, std::size_t i,
                         const DesignRequirements& req, double payload_kg) {
   double m = payload_kg;
-  for (const ItemRequirement& it : req.items) m += it.mass_kg;
+  for (const ItemRequirement& it : req.items) {
+    // An item jettisoned with a lower stage is gone by stage i's ignition.
+    if (it.jettisoned_with < 0 || it.jettisoned_with >= static_cast<int>(i)) m += it.mass_kg;
+  }
   for (std::size_t k = i; k < stages.size(); ++k) m += stages[k].propellant_kg + stages[k].structure_kg;
   return m;
 }

@@ -42,8 +42,8 @@ std::vector<StageMasses> with_fixed_motors(const DesignRequirements& req,
 /// The reference area of the vehicle [m^2]: the cross-section of its widest stage.
 double reference_area_m2(const DesignRequirements& req);
 
-/// The mass of the vehicle at stage `i`'s ignition [kg]: its stages from i up, the items and
-/// the payload.
+/// The mass of the vehicle at stage `i`'s ignition [kg]: its stages from i up, the payload and
+/// the items not jettisoned with a stage below i.
 double ignition_mass_kg(const std::vector<StageMasses>& stages, std::size_t i,
                         const DesignRequirements& req, double payload_kg);
 
