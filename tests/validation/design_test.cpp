@@ -113,7 +113,7 @@ TEST(DesignSlv3Class, TheWrittenDesignReachesTheOrbitIn6DofWhereLevel1sMissesIt)
   EXPECT_LT(final_liftoff, 0.9 * level1.liftoff_mass_kg);
   EXPECT_GE(final_payload, d.req.payload_kg - d.req.payload_tolerance_kg);
   // Cycling the two algorithms beats one trajectory step followed by one profile step (the
-  // first profile record): measured 10,397.7 kg against 17,610.9 kg.
+  // first profile record): measured 10,500.7 kg against 17,603.4 kg.
   double one_pass_each = 0.0;
   for (const design::LevelRecord& r : d.result.records) {
     if (r.step == "profile") {
@@ -125,8 +125,8 @@ TEST(DesignSlv3Class, TheWrittenDesignReachesTheOrbitIn6DofWhereLevel1sMissesIt)
 
   // The paper's level 3 (method of multipliers, sensitivity-directed inner search, multipliers
   // estimated at the start) on the written design's own 6-DOF problem, from the same start as
-  // SLSQP: the payloads agree within 0.1 % (measured: 41.0003 kg in 177 runs against 41.0024 kg
-  // in 72).
+  // SLSQP: the payloads agree within 0.1 % (measured: 41.0225 kg in 456 runs against 41.0225 kg
+  // in 64).
   const fs::path file = d.dir / "level3" / ("cycle" + std::to_string(d.result.final_cycle) + "_trajectory2.yaml");
   ASSERT_TRUE(fs::exists(file));
   std::ifstream in(file);
