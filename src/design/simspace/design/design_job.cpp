@@ -600,7 +600,11 @@ DesignResult run_design(const DesignRequirements& req, const fs::path& dir,
   res.message = settled ? fmt::format("the design settled in cycle {}: no stage mass moves more "
                                       "than {:.3g} kg", cycle - 1, req.mass_tolerance_kg)
                         : fmt::format("the design did not settle in {} cycles", req.max_cycles);
-  if (req.joint) (void)run.resize(cycle++, Level3Step::joint, req.payload_kg);
+  if (req.joint) {
+    (void)run.resize(cycle++, Level3Step::joint, req.payload_kg);
+    // With one pass there are no full rounds: the joint design is flown by a trajectory step.
+    if (req.level3.size() == 1) (void)run.trajectory(cycle++, 1);
+  }
   // Every round ends with the full model's flight: the last one only verifies.
   for (int round = 0; round < req.full_rounds && req.level3.size() > 1; ++round, ++cycle) {
     if (run.final_round(cycle, round == req.full_rounds - 1)) break;
