@@ -27,10 +27,10 @@ inline std::string campaign_head(int samples) {
          "    simulation.output: {interval: 100 s}\n";
 }
 
-/// Writes `text` to a file named `name` in a fresh temporary folder; returns its path.
+/// Writes `text` to a file named `name` in the running test's own temporary folder; returns
+/// its path.
 inline std::filesystem::path write_campaign(const std::string& name, const std::string& text) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "simspace_campaign_tests";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = simspace::testing::test_scratch_dir("simspace_campaign_tests");
   const std::filesystem::path file = dir / name;
   std::ofstream(file) << text;
   return file;

@@ -27,8 +27,7 @@ std::string text(const fs::path& file) {
 
 /// samples.csv with the header and rows 0..n-1 of `c` (inputs drawn, outputs made up).
 fs::path write_rows(const Campaign& c, int n, const std::string& tail = "") {
-  const fs::path file = fs::temp_directory_path() / "simspace_campaign_tests" / "samples.csv";
-  fs::create_directories(file.parent_path());
+  const fs::path file = simspace::testing::test_scratch_dir("simspace_campaign_tests") / "samples.csv";
   {
     SamplesWriter w(file, c, false);
     for (int i = 0; i < n; ++i) {

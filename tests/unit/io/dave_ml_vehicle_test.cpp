@@ -15,6 +15,7 @@
 #include "simspace/io/config_loader.hpp"
 #include "simspace/io/mission_loader.hpp"
 #include "simspace/vehicle/dave_ml_aero.hpp"
+#include "simspace_testing.hpp"
 
 namespace simspace::io {
 namespace {
@@ -37,8 +38,7 @@ std::string aero_model(const std::string& alpha_units) {
 
 /// Writes `text` to a file of the test's own temporary folder and returns its path.
 fs::path write_model(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "simspace_dave_ml_vehicle_test";
-  fs::create_directories(dir);
+  const fs::path dir = simspace::testing::test_scratch_dir("simspace_dave_ml_vehicle_test");
   const fs::path file = dir / name;
   std::ofstream(file) << text;
   return file;

@@ -29,8 +29,7 @@ fs::path flat_earth() {
 
 /// A problem file in a scratch folder naming the flat-earth mission, with `body` appended.
 fs::path write_problem(const std::string& name, const std::string& body) {
-  const fs::path dir = fs::temp_directory_path() / "simspace_mission_problem_test";
-  fs::create_directories(dir);
+  const fs::path dir = simspace::testing::test_scratch_dir("simspace_mission_problem_test");
   const fs::path file = dir / (name + ".yaml");
   std::ofstream out(file);
   out << "mission: '" << flat_earth().string() << "'\n" << body;
@@ -163,7 +162,7 @@ TEST(MissionProblem, UnknownSolverNamesAreNamedWhereTheyAreWritten) {
 }
 
 TEST(MissionProblem, AMissionFileThatCannotBeReadIsNamedAtTheMissionKey) {
-  const fs::path dir = fs::temp_directory_path() / "simspace_mission_problem_test";
+  const fs::path dir = simspace::testing::test_scratch_dir("simspace_mission_problem_test");
   fs::create_directories(dir / "a_folder.yaml");
   for (const std::string mission : {"no_such_mission.yaml", "a_folder.yaml"}) {
     const fs::path file = dir / "missing_mission.yaml";
@@ -400,8 +399,7 @@ TEST(OptimisedMission, KeepsATonneInTonnes) {
 }
 
 TEST(MissionFileSet, AppliesKeyPathsAfterTheFileAndItsIncludes) {
-  const fs::path dir = fs::temp_directory_path() / "simspace_set_test";
-  fs::create_directories(dir);
+  const fs::path dir = simspace::testing::test_scratch_dir("simspace_set_test");
   std::ofstream(dir / "base.yaml") << "a: {b: 1, c: [10, 20, 30]}\nd: 4\n";
   std::ofstream(dir / "top.yaml") << "include: [base.yaml]\n"
                                      "d: 5\n"
