@@ -9,6 +9,8 @@ using Vec3 = Eigen::Vector3d;     ///< a 3-vector; its frame is in the variable'
 using Mat3 = Eigen::Matrix3d;     ///< a 3x3 matrix (direction-cosine matrix, inertia tensor)
 using Quat = Eigen::Quaterniond;  ///< a unit quaternion (Hamilton convention, w first)
 using VecX = Eigen::VectorXd;     ///< a state vector of run-time size
+using MatX = Eigen::MatrixXd;     ///< a matrix of run-time size (a sensitivity dx/dp: n x m)
+using RowVecX = Eigen::RowVectorXd;  ///< a row of run-time size (a gradient dt/dp: 1 x m)
 
 /// A 3-vector of scalar type T (double, or an automatic-differentiation scalar: the equations of
 /// dynamics/ are templates on T, as Drake's systems are, so that their derivatives are exact).
