@@ -2,6 +2,7 @@
 
 #include "simspace/dynamics/air_data.hpp"
 #include "simspace/flow/access.hpp"
+#include "simspace/flow/tangent.hpp"
 
 namespace simspace::dynamics {
 
@@ -20,6 +21,17 @@ void AirDataBlock::do_evaluate(double, flow::Workspace& ws) const {
   ws.scalar(v_.airspeed) = a.airspeed_m_s;
   ws.scalar(v_.mach) = a.mach;
   ws.scalar(v_.qbar) = a.qbar_pa;
+}
+
+void AirDataBlock::do_evaluate_tangent(double, const RowVecX&, const flow::Workspace& ws,
+                                       flow::TangentWorkspace& tangent) const {
+  const AirDataT<flow::AutoDiff> a = air_data<flow::AutoDiff>(
+      flow::ad_vec3(ws, tangent, v_.v_ned), flow::ad_vec3(ws, tangent, v_.wind_ned),
+      flow::ad_scalar(ws, tangent, v_.density), flow::ad_scalar(ws, tangent, v_.speed_of_sound));
+  flow::put_tangent(tangent, v_.v_air_ned, a.v_air_ned_m_s);
+  flow::put_tangent(tangent, v_.airspeed, a.airspeed_m_s);
+  flow::put_tangent(tangent, v_.mach, a.mach);
+  flow::put_tangent(tangent, v_.qbar, a.qbar_pa);
 }
 
 }  // namespace simspace::dynamics

@@ -4,6 +4,7 @@
 
 #include "simspace/dynamics/rigid_body.hpp"
 #include "simspace/flow/access.hpp"
+#include "simspace/flow/tangent.hpp"
 #include "simspace/math/rotations.hpp"
 
 namespace simspace::dynamics {
@@ -39,6 +40,20 @@ void TranslationalMotion::do_evaluate(double, flow::Workspace& ws) const {
   const auto rate = ws.view(v_.propellant_rate);
   auto dp = ws.view(v_.d_propellant);
   for (std::size_t i = 0; i < dp.size(); ++i) dp[i] = -rate[i];
+}
+
+void TranslationalMotion::do_evaluate_tangent(double, const RowVecX&, const flow::Workspace& ws,
+                                              flow::TangentWorkspace& tangent) const {
+  using flow::AutoDiff;
+  tangent.of(v_.d_r) = tangent.of(v_.v_eci);
+  Vec3T<AutoDiff> force = Vec3T<AutoDiff>::Zero();
+  for (VarId id : forces_) force += flow::ad_vec3(ws, tangent, id);
+  flow::put_tangent(tangent, v_.d_v,
+                    translational_acceleration_eci<AutoDiff>(
+                        flow::ad_mat3(ws, tangent, v_.dcm_body_from_eci).transpose(), force,
+                        flow::ad_scalar(ws, tangent, v_.mass),
+                        flow::ad_vec3(ws, tangent, v_.gravity_eci)));
+  tangent.of(v_.d_propellant) = -tangent.of(v_.propellant_rate);
 }
 
 RotationalMotion::RotationalMotion(const FlightVariables& v, std::vector<VarId> moments_body,

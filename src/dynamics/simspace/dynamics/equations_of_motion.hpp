@@ -19,6 +19,9 @@ class TranslationalMotion final : public flow::Block {
 
  private:
   void do_evaluate(double t_s, flow::Workspace& ws) const override;
+  bool has_exact_tangent() const noexcept override { return true; }
+  void do_evaluate_tangent(double t_s, const RowVecX& dt, const flow::Workspace& ws,
+                           flow::TangentWorkspace& tangent) const override;
   FlightVariables v_;
   std::vector<VarId> forces_;
 };

@@ -18,6 +18,10 @@ Block::Block(std::string name) : name_(std::move(name)) {
 
 Block::~Block() = default;
 
+void Block::do_evaluate_tangent(double, const RowVecX&, const Workspace&, TangentWorkspace&) const {
+  throw InputError(name_, "the block has no exact tangent (has_exact_tangent() is false)");
+}
+
 void Block::throw_small_workspace(const Workspace& ws) const {
   throw InputError(name_, "the workspace has " + std::to_string(ws.count()) +
                               " variables but the block uses variable index " +

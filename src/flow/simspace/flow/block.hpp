@@ -7,8 +7,11 @@
 #include <vector>
 
 #include "simspace/flow/variables.hpp"
+#include "simspace/math/types.hpp"
 
 namespace simspace::flow {
+
+class TangentWorkspace;
 
 /// A block of the per-step computation. A derived class calls declare_read/declare_write from
 /// its constructor only (the sequence is planned from these declarations once, so declaring
@@ -37,6 +40,18 @@ class Block {
     do_evaluate(t_s, ws);
   }
 
+  /// Whether the block computes its outputs' tangents exactly (do_evaluate_tangent, by
+  /// automatic differentiation of templated equations); when not, flow::block_tangent takes
+  /// them by central differences of do_evaluate (tangent.hpp).
+  virtual bool has_exact_tangent() const noexcept { return false; }
+  /// Writes the tangents of the block's outputs from those of its inputs, at time t_s whose
+  /// tangent is dt; `ws` holds the nominal values. Only for a block with an exact tangent
+  /// (InputError otherwise).
+  void evaluate_tangent(double t_s, const RowVecX& dt, const Workspace& ws,
+                        TangentWorkspace& tangent) const {
+    do_evaluate_tangent(t_s, dt, ws, tangent);
+  }
+
  protected:
   /// A block called `name` (non-empty, no white space; InputError otherwise).
   explicit Block(std::string name);
@@ -49,6 +64,9 @@ class Block {
  private:
   /// The computation itself; called only through evaluate.
   virtual void do_evaluate(double t_s, Workspace& ws) const = 0;
+  /// The exact tangent; the default throws InputError (the block has none).
+  virtual void do_evaluate_tangent(double t_s, const RowVecX& dt, const Workspace& ws,
+                                   TangentWorkspace& tangent) const;
 
   VarId declare(VarId id, std::vector<VarId>& list, const char* what);
   [[noreturn]] void throw_small_workspace(const Workspace& ws) const;

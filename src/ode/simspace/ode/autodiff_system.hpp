@@ -14,6 +14,7 @@
 /// and a scalar function F (event, terminal quantity) has
 ///   template <class T> T operator()(const T& t, const VecT<T>& x, const VecT<T>& p) const.
 
+#include <Eigen/Dense>
 #include <unsupported/Eigen/AutoDiff>
 
 #include <string>

@@ -274,6 +274,36 @@ void FlightSystem::derivatives(double t, const VecX& x, VecX& dxdt) {
   }
 }
 
+void FlightSystem::tangent_derivatives(double t, const VecX& x, const RowVecX& dt, const MatX& dx,
+                                       const RowVecX& dt_phase_start, VecX& dxdt, MatX& d_dxdt,
+                                       const flow::TangentOptions& options) {
+  const Eigen::Index m = dt.size();
+  if (dx.rows() != x.size() || dx.cols() != m || dt_phase_start.size() != m) {
+    throw InputError("dx", "expected tangents of " + std::to_string(x.size()) + " x " +
+                               std::to_string(m) + " and a phase-start tangent of " +
+                               std::to_string(m));
+  }
+  derivatives(t, x, dxdt);  // the nominal evaluation, left in the workspace
+  if (!tangent_ || tangent_->directions() != m) {
+    tangent_.emplace(model_.registry(), static_cast<int>(m));
+  }
+  MatX& d = tangent_->all();
+  d.row(static_cast<Eigen::Index>(t_phase_offset_)) = dt - dt_phase_start;
+  for (const StateCopy& c : copies_) {
+    d.middleRows(static_cast<Eigen::Index>(c.state), c.size) = dx.middleRows(c.x_offset, c.size);
+  }
+  flow::run_tangent(phase_->sequence(), t, dt, ws_, *tangent_, options);
+  for (const StateCopy& c : copies_) {
+    d_dxdt.middleRows(c.x_offset, c.size) =
+        d.middleRows(static_cast<Eigen::Index>(c.derivative), c.size);
+  }
+}
+
+const flow::TangentWorkspace& FlightSystem::tangent() const {
+  if (!tangent_) throw NumericalError("no tangent evaluated yet");
+  return *tangent_;
+}
+
 // ---------------------------------------------------------------------------------------------
 
 VecX initial_state(const FlightModel& model) {

@@ -4,6 +4,7 @@
 /// transitions, and the ode::System that the integrators step.
 
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "simspace/flow/block.hpp"
 #include "simspace/flow/discrete_state.hpp"
 #include "simspace/flow/sequencer.hpp"
+#include "simspace/flow/tangent.hpp"
 #include "simspace/flow/variables.hpp"
 #include "simspace/sim/mission.hpp"
 #include "simspace/sim/motion_model.hpp"
@@ -90,6 +92,18 @@ class FlightSystem final : public ode::System {
   int second_order_size() const override { return 3; }
   void derivatives(double t, const VecX& x, VecX& dxdt) override;
 
+  /// f(t, x) into dxdt and its tangents along the m columns of (dt, dx) into d_dxdt (n x m):
+  /// f_t dt + f_x dx, through the phase's blocks (flow/tangent.hpp: exact where a block has an
+  /// exact tangent, central differences of the block otherwise). `dt_phase_start` is the
+  /// tangent of the phase's start time (t_phase = t - start). The discrete state's instants
+  /// (ignition times, the phase's start attitude) are held: their tangents are not carried.
+  void tangent_derivatives(double t, const VecX& x, const RowVecX& dt, const MatX& dx,
+                           const RowVecX& dt_phase_start, VecX& dxdt, MatX& d_dxdt,
+                           const flow::TangentOptions& options = {});
+  /// The tangents of every variable at the last tangent_derivatives call (NumericalError
+  /// before the first).
+  const flow::TangentWorkspace& tangent() const;
+
   /// Runs the current phase's sequence at (t, x); the workspace then holds every variable.
   /// When (t, x) equals the pair of the previous evaluation, bit for bit, and the discrete
   /// state has the same version (DiscreteState::version), the workspace already holds its
@@ -136,6 +150,7 @@ class FlightSystem final : public ode::System {
   std::string describe(const Block& block) const;
   const FlightModel& model_;
   Workspace ws_;
+  std::optional<flow::TangentWorkspace> tangent_;  ///< sized at the first tangent evaluation
   std::size_t derivatives_offset_;  // first workspace slot of the derivatives (to the end)
   std::size_t t_phase_offset_;
   /// One integrated variable's workspace slots (state, derivative) and state-vector range.

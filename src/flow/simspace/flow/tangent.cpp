@@ -1,0 +1,161 @@
+#include "simspace/flow/tangent.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+
+#include "simspace/core/error.hpp"
+
+namespace simspace::flow {
+
+TangentWorkspace::TangentWorkspace(const VariableRegistry& registry, int m) {
+  if (m < 1) throw InputError("directions", "expected at least one direction");
+  for (const VariableInfo& info : registry) slots_.emplace_back(info.offset, info.size);
+  d_ = MatX::Zero(static_cast<Eigen::Index>(registry.total_size()), m);
+}
+
+namespace {
+
+/// The slots of `ids` in `ws`: their offsets in the array, one per double.
+std::vector<std::size_t> slot_indices(const Workspace& ws, const std::vector<VarId>& ids) {
+  std::vector<std::size_t> out;
+  const double* base = ws.values().data();
+  for (VarId id : ids) {
+    const std::span<const double> v = ws.view(id);
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      out.push_back(static_cast<std::size_t>(v.data() - base) + k);
+    }
+  }
+  return out;
+}
+
+/// The fallback of block_tangent: the block's Jacobian by central differences, one read (and
+/// the time) at a time, each moved by `rel` of its own magnitude (or of 1), applied to the
+/// reads' tangents. Reads whose tangent is zero are not moved.
+void differences_tangent(const Block& block, double t, const RowVecX& dt, Workspace& ws,
+                         TangentWorkspace& tangent, double rel) {
+  const std::vector<std::size_t> reads = slot_indices(ws, block.reads());
+  const std::vector<std::size_t> writes = slot_indices(ws, block.writes());
+  std::span<double> v = ws.values();
+  MatX& d = tangent.all();
+  const Eigen::Index m = d.cols();
+  std::vector<double> write0(writes.size()), plus(writes.size());
+  for (std::size_t i = 0; i < writes.size(); ++i) write0[i] = v[writes[i]];
+  MatX out = MatX::Zero(static_cast<Eigen::Index>(writes.size()), m);
+  // Adds J_k (the outputs' slope in one input, `move` setting it to nominal + h) times `row`.
+  auto add_column = [&](const auto& move, double h, const RowVecX& row) {
+    move(h);
+    block.evaluate(t, ws);
+    for (std::size_t i = 0; i < writes.size(); ++i) plus[i] = v[writes[i]];
+    move(-h);
+    block.evaluate(t, ws);
+    for (std::size_t i = 0; i < writes.size(); ++i) {
+      const double slope = (plus[i] - v[writes[i]]) / (2.0 * h);
+      if (std::isfinite(slope)) out.row(static_cast<Eigen::Index>(i)) += slope * row;
+    }
+    move(0.0);
+  };
+  try {
+    for (std::size_t k : reads) {
+      const double v0 = v[k];
+      const RowVecX row = d.row(static_cast<Eigen::Index>(k));
+      if (!std::isfinite(v0) || row.isZero(0.0)) continue;
+      add_column([&](double h) { v[k] = v0 + h; }, rel * std::max(std::abs(v0), 1.0), row);
+    }
+    if (!dt.isZero(0.0)) {
+      const double t0 = t;
+      add_column([&](double h) { t = t0 + h; }, rel * std::max(std::abs(t0), 1.0), dt);
+    }
+  } catch (...) {
+    for (std::size_t i = 0; i < writes.size(); ++i) v[writes[i]] = write0[i];
+    throw;
+  }
+  for (std::size_t i = 0; i < writes.size(); ++i) {
+    v[writes[i]] = write0[i];
+    const Eigen::Index w = static_cast<Eigen::Index>(writes[i]);
+    d.row(w) = std::isfinite(write0[i]) ? RowVecX(out.row(static_cast<Eigen::Index>(i)))
+                                        : RowVecX::Zero(m);
+  }
+}
+
+}  // namespace
+
+void block_tangent(const Block& block, double t, const RowVecX& dt, Workspace& ws,
+                   TangentWorkspace& tangent, const TangentOptions& options) {
+  if (dt.size() != tangent.directions()) {
+    throw InputError(block.name(), "the time's tangent has " + std::to_string(dt.size()) +
+                                       " directions, the workspace's " +
+                                       std::to_string(tangent.directions()));
+  }
+  if (options.exact_blocks && block.has_exact_tangent()) {
+    block.evaluate_tangent(t, dt, ws, tangent);
+    return;
+  }
+  differences_tangent(block, t, dt, ws, tangent, options.relative_step);
+}
+
+void run_tangent(const Sequence& sequence, double t, const RowVecX& dt, Workspace& ws,
+                 TangentWorkspace& tangent, const TangentOptions& options) {
+  for (const Block* block : sequence.blocks()) block_tangent(*block, t, dt, ws, tangent, options);
+}
+
+// ---- helpers of exact block tangents ---------------------------------------------------
+
+namespace {
+
+AutoDiff seeded(double value, const Eigen::Ref<const RowVecX>& row) {
+  if (!std::isfinite(value)) return AutoDiff(value, Eigen::VectorXd::Zero(row.size()));
+  return AutoDiff(value, row.transpose());
+}
+
+/// The derivative row of `value`: zero for a constant, where the value is undefined, and
+/// where the derivative is (a finite value at a kink, such as the total incidence
+/// atan2(|(v, w)|, u) at zero incidence: the symmetric difference's 0, as the fallback gives).
+RowVecX derivative_row(const AutoDiff& value, Eigen::Index m) {
+  if (value.derivatives().size() == 0 || !std::isfinite(value.value())) return RowVecX::Zero(m);
+  RowVecX row = value.derivatives().transpose();
+  for (Eigen::Index j = 0; j < row.size(); ++j) {
+    if (!std::isfinite(row[j])) row[j] = 0.0;
+  }
+  return row;
+}
+
+}  // namespace
+
+AutoDiff ad_scalar(const Workspace& ws, const TangentWorkspace& tangent, VarId id) {
+  return seeded(ws.scalar(id), tangent.of(id).row(0));
+}
+
+Vec3T<AutoDiff> ad_vec3(const Workspace& ws, const TangentWorkspace& tangent, VarId id) {
+  const std::span<const double> v = ws.view(id);
+  const auto rows = tangent.of(id);
+  Vec3T<AutoDiff> out;
+  for (int i = 0; i < 3; ++i) out[i] = seeded(v[i], rows.row(i));
+  return out;
+}
+
+Mat3T<AutoDiff> ad_mat3(const Workspace& ws, const TangentWorkspace& tangent, VarId id) {
+  const std::span<const double> v = ws.view(id);
+  const auto rows = tangent.of(id);
+  Mat3T<AutoDiff> out;
+  for (int k = 0; k < 9; ++k) out(k % 3, k / 3) = seeded(v[k], rows.row(k));
+  return out;
+}
+
+void put_tangent(TangentWorkspace& tangent, VarId id, const AutoDiff& value) {
+  tangent.of(id).row(0) = derivative_row(value, tangent.directions());
+}
+
+void put_tangent(TangentWorkspace& tangent, VarId id, const Vec3T<AutoDiff>& value) {
+  auto rows = tangent.of(id);
+  for (int i = 0; i < 3; ++i) rows.row(i) = derivative_row(value[i], tangent.directions());
+}
+
+void put_tangent(TangentWorkspace& tangent, VarId id, const Mat3T<AutoDiff>& value) {
+  auto rows = tangent.of(id);
+  for (int k = 0; k < 9; ++k) {
+    rows.row(k) = derivative_row(value(k % 3, k / 3), tangent.directions());
+  }
+}
+
+}  // namespace simspace::flow

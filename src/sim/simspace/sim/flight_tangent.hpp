@@ -1,0 +1,48 @@
+#pragma once
+/// A flight phase as an ode::SensitivitySystem: the tangents of its state along m directions
+/// (a state transition matrix when the directions are the initial state's components), and
+/// events on a flight variable with the partial derivatives the sensitivity loop needs.
+
+#include "simspace/flow/tangent.hpp"
+#include "simspace/ode/sensitivity.hpp"
+#include "simspace/sim/flight_model.hpp"
+
+namespace simspace::sim {
+
+/// The phase set on `system` (FlightSystem::set_phase) with m tangent directions; the phase's
+/// start time has tangent dt_phase_start (1 x m; zero for a start that does not move).
+class FlightTangentSystem final : public ode::SensitivitySystem {
+ public:
+  FlightTangentSystem(FlightSystem& system, int m, RowVecX dt_phase_start,
+                      flow::TangentOptions options = {});
+
+  int dimension() const override { return system_.dimension(); }
+  int second_order_size() const override { return system_.second_order_size(); }
+  int parameters() const override { return m_; }
+  void derivatives(double t, const VecX& x, VecX& dxdt) override {
+    system_.derivatives(t, x, dxdt);
+  }
+  void tangent_derivatives(double t, const VecX& x, const RowVecX& dt, const MatX& dx,
+                           VecX& dxdt, MatX& d_dxdt) override {
+    system_.tangent_derivatives(t, x, dt, dx, dt_phase_start_, dxdt, d_dxdt, options_);
+  }
+
+ private:
+  FlightSystem& system_;
+  int m_;
+  RowVecX dt_phase_start_;
+  flow::TangentOptions options_;
+};
+
+/// The partial derivatives of the scalar flight variable `id` at (t, x) in the current phase
+/// of `system` (its phase start held): g_t and g_x from one tangent evaluation along the
+/// n + 1 directions (t, x_1 .. x_n). g_p is left empty.
+ode::EventPartials variable_partials(FlightSystem& system, VarId id, double t, const VecX& x,
+                                     const flow::TangentOptions& options = {});
+
+/// The event "scalar flight variable `id` crosses `value` in direction `dir`" on the current
+/// phase of `system`, with its partials (variable_partials). `system` must outlive it.
+ode::SensitivityEvent variable_event(FlightSystem& system, VarId id, double value,
+                                     ode::Direction dir, const flow::TangentOptions& options = {});
+
+}  // namespace simspace::sim
