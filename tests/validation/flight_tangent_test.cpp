@@ -117,10 +117,11 @@ void check_rhs_tangent(PhaseSetup& s, const std::string& what) {
   const Eigen::Index n = s.x.size();
   VecX f(n);
   MatX df(n, 3), df_differences(n, 3);
-  s.system->tangent_derivatives(s.t, s.x, dt, dx, RowVecX::Zero(3), f, df);
+  s.system->tangent_derivatives(s.t, s.x, dt, dx, flow::DiscreteTangent::zero(0, 3), f, df);
   flow::TangentOptions all_differences;
   all_differences.exact_blocks = false;
-  s.system->tangent_derivatives(s.t, s.x, dt, dx, RowVecX::Zero(3), f, df_differences,
+  s.system->tangent_derivatives(s.t, s.x, dt, dx, flow::DiscreteTangent::zero(0, 3), f,
+                                df_differences,
                                 all_differences);
   MatX fd(n, 3);
   constexpr double h = 1e-6;
@@ -224,7 +225,7 @@ void check_phase_transition(PhaseSetup& s, const ode::SensitivityEvent& event,
     EXPECT_EQ(r.reason, ode::IntegrateResult::Reason::event) << what;
     return PhaseEnd{r.t, r.x};
   };
-  FlightTangentSystem tangent(*s.system, 3, RowVecX::Zero(3));
+  FlightTangentSystem tangent(*s.system, 3, flow::DiscreteTangent::zero(0, 3));
   ode::TangentPoint start = ode::TangentPoint::fixed(s.t, s.x, 3);
   start.dx = dx0;
   ode::SensitivityOptions o;

@@ -39,6 +39,19 @@ void DiscreteState::begin_phase(std::size_t phase, double t_s, const Mat3& dcm_b
   ++version_;
 }
 
+DiscreteState DiscreteState::moved(double phase_start_shift_s,
+                                   const std::vector<double>& ignition_shifts_s,
+                                   const Mat3& attitude_shift) const {
+  DiscreteState out = *this;
+  out.phase_start_s_ += phase_start_shift_s;
+  for (std::size_t i = 0; i < ignition_shifts_s.size() && i < out.ignition_time_s_.size(); ++i) {
+    out.ignition_time_s_[i] += ignition_shifts_s[i];  // NaN (not ignited) stays NaN
+  }
+  out.dcm_at_phase_start_ += attitude_shift;
+  ++out.version_;
+  return out;
+}
+
 void DiscreteState::set_steering_program(const SteeringProgram& program) {
   steering_program_ = program;
   ++version_;

@@ -45,6 +45,12 @@ class DiscreteState {
   void shut_down(std::size_t i);
   /// Starts phase `phase` at `t_s` with the body attitude `dcm_body_from_eci` [ECI -> body].
   void begin_phase(std::size_t phase, double t_s, const Mat3& dcm_body_from_eci);
+  /// A copy whose instants are moved: the phase start by `phase_start_shift_s`, each ignition
+  /// time i (of an ignited motor) by ignition_shifts_s[i] (empty: none), the attitude at the
+  /// phase start by `attitude_shift` (added, not renormalised: a difference of the tangents).
+  /// What the difference tangents of flow/tangent.hpp move when the instants move with p.
+  DiscreteState moved(double phase_start_shift_s, const std::vector<double>& ignition_shifts_s,
+                      const Mat3& attitude_shift) const;
   /// Sets the thrust-direction program (an explicit guidance cycle).
   void set_steering_program(const SteeringProgram& program);
 

@@ -8,10 +8,29 @@
 
 namespace simspace::flow {
 
+DiscreteTangent DiscreteTangent::zero(std::size_t motors, int m) {
+  return DiscreteTangent{RowVecX::Zero(m), MatX::Zero(static_cast<Eigen::Index>(motors), m),
+                         MatX::Zero(9, m)};
+}
+
+bool DiscreteTangent::fixed(Eigen::Index j) const {
+  return phase_start[j] == 0.0 && ignitions.col(j).isZero(0.0) && attitude.col(j).isZero(0.0);
+}
+
+DiscreteState DiscreteTangent::moved(const DiscreteState& ds, Eigen::Index j, double h) const {
+  std::vector<double> shifts(static_cast<std::size_t>(ignitions.rows()));
+  for (Eigen::Index i = 0; i < ignitions.rows(); ++i) {
+    shifts[static_cast<std::size_t>(i)] = h * ignitions(i, j);
+  }
+  const Mat3 attitude_shift = h * Eigen::Map<const Mat3>(VecX(attitude.col(j)).data());
+  return ds.moved(h * phase_start[j], shifts, attitude_shift);
+}
+
 TangentWorkspace::TangentWorkspace(const VariableRegistry& registry, int m) {
   if (m < 1) throw InputError("directions", "expected at least one direction");
   for (const VariableInfo& info : registry) slots_.emplace_back(info.offset, info.size);
   d_ = MatX::Zero(static_cast<Eigen::Index>(registry.total_size()), m);
+  discrete_ = DiscreteTangent::zero(0, m);
 }
 
 namespace {
@@ -29,9 +48,22 @@ std::vector<std::size_t> slot_indices(const Workspace& ws, const std::vector<Var
   return out;
 }
 
-/// The fallback of block_tangent: the block's Jacobian by central differences, one read (and
-/// the time) at a time, each moved by `rel` of its own magnitude (or of 1), applied to the
-/// reads' tangents. Reads whose tangent is zero are not moved.
+/// The step of the directional difference along column j of the time and the discrete
+/// instants: the largest move is `rel` of |t| (or of 1 s; of 1 for the attitude).
+double instant_step(double t, const RowVecX& dt, const DiscreteTangent& d, Eigen::Index j,
+                    double rel) {
+  double s = std::max(std::abs(dt[j]), std::abs(d.phase_start[j]));
+  if (d.ignitions.rows() > 0) s = std::max(s, d.ignitions.col(j).cwiseAbs().maxCoeff());
+  s /= std::max(std::abs(t), 1.0);
+  s = std::max(s, d.attitude.col(j).cwiseAbs().maxCoeff());
+  return s > 0.0 ? rel / s : 0.0;
+}
+
+/// The fallback of block_tangent: the block's Jacobian by central differences, one read at a
+/// time, each moved by `rel` of its own magnitude (or of 1), applied to the reads' tangents;
+/// then, per direction, a directional difference in the time and the discrete instants
+/// together (the discrete state moved as DiscreteTangent::moved). Reads whose tangent is zero
+/// are not moved.
 void differences_tangent(const Block& block, double t, const RowVecX& dt, Workspace& ws,
                          TangentWorkspace& tangent, double rel) {
   const std::vector<std::size_t> reads = slot_indices(ws, block.reads());
@@ -42,6 +74,7 @@ void differences_tangent(const Block& block, double t, const RowVecX& dt, Worksp
   std::vector<double> write0(writes.size()), plus(writes.size());
   for (std::size_t i = 0; i < writes.size(); ++i) write0[i] = v[writes[i]];
   MatX out = MatX::Zero(static_cast<Eigen::Index>(writes.size()), m);
+  const DiscreteState* original_ds = nullptr;  // set while a moved discrete state is in ws
   // Adds J_k (the outputs' slope in one input, `move` setting it to nominal + h) times `row`.
   auto add_column = [&](const auto& move, double h, const RowVecX& row) {
     move(h);
@@ -62,12 +95,30 @@ void differences_tangent(const Block& block, double t, const RowVecX& dt, Worksp
       if (!std::isfinite(v0) || row.isZero(0.0)) continue;
       add_column([&](double h) { v[k] = v0 + h; }, rel * std::max(std::abs(v0), 1.0), row);
     }
-    if (!dt.isZero(0.0)) {
-      const double t0 = t;
-      add_column([&](double h) { t = t0 + h; }, rel * std::max(std::abs(t0), 1.0), dt);
+    const DiscreteTangent& dd = tangent.discrete();
+    const double t0 = t;
+    for (Eigen::Index j = 0; j < m; ++j) {
+      if (dt[j] == 0.0 && dd.fixed(j)) continue;
+      const double h = instant_step(t0, dt, dd, j, rel);
+      const RowVecX unit = RowVecX::Unit(m, j);
+      if (dd.fixed(j)) {
+        add_column([&](double hh) { t = t0 + hh * dt[j]; }, h, unit);
+        continue;
+      }
+      original_ds = &ws.discrete();
+      const DiscreteState plus_ds = dd.moved(*original_ds, j, h);
+      const DiscreteState minus_ds = dd.moved(*original_ds, j, -h);
+      add_column(
+          [&](double hh) {
+            t = t0 + hh * dt[j];
+            ws.set_discrete(hh > 0.0 ? plus_ds : hh < 0.0 ? minus_ds : *original_ds);
+          },
+          h, unit);
+      original_ds = nullptr;
     }
   } catch (...) {
     for (std::size_t i = 0; i < writes.size(); ++i) v[writes[i]] = write0[i];
+    if (original_ds != nullptr) ws.set_discrete(*original_ds);
     throw;
   }
   for (std::size_t i = 0; i < writes.size(); ++i) {

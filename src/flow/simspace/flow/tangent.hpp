@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "simspace/flow/block.hpp"
+#include "simspace/flow/discrete_state.hpp"
 #include "simspace/flow/sequencer.hpp"
 #include "simspace/flow/variables.hpp"
 #include "simspace/math/types.hpp"
@@ -31,6 +32,21 @@ namespace simspace::flow {
 
 /// The automatic-differentiation scalar of the exact block tangents.
 using AutoDiff = Eigen::AutoDiffScalar<Eigen::VectorXd>;
+
+/// The derivatives along the m directions of the discrete state's instants, which move with p
+/// when the events that set them do: the phase's start time, each motor's ignition time and
+/// the attitude at the phase start (column-major, 9 rows).
+struct DiscreteTangent {
+  RowVecX phase_start;  ///< 1 x m
+  MatX ignitions;       ///< motors x m
+  MatX attitude;        ///< 9 x m
+  /// Zero tangents for `motors` motors and m directions.
+  static DiscreteTangent zero(std::size_t motors, int m);
+  /// Whether column j is zero (no instant moves along it).
+  bool fixed(Eigen::Index j) const;
+  /// The discrete state `ds` with its instants moved by h times column j.
+  DiscreteState moved(const DiscreteState& ds, Eigen::Index j, double h) const;
+};
 
 /// For every slot of a workspace layout, its derivatives along m directions: row k of the
 /// matrix is d(slot k)/dp (1 x m).
@@ -46,6 +62,9 @@ class TangentWorkspace {
   /// Every row, in the workspace's layout.
   MatX& all() noexcept { return d_; }
   const MatX& all() const noexcept { return d_; }
+  /// The tangents of the discrete state's instants (zero unless set).
+  DiscreteTangent& discrete() noexcept { return discrete_; }
+  const DiscreteTangent& discrete() const noexcept { return discrete_; }
 
  private:
   Eigen::Index offset(VarId id) const { return static_cast<Eigen::Index>(slots_.at(id.index).first); }
@@ -53,6 +72,7 @@ class TangentWorkspace {
 
   std::vector<std::pair<std::size_t, std::size_t>> slots_;  // (offset, size) per variable
   MatX d_;
+  DiscreteTangent discrete_;
 };
 
 /// How block_tangent and run_tangent take the tangents.

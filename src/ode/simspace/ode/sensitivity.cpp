@@ -179,7 +179,7 @@ SensitivityResult integrate_rk4_sensitivities(SensitivitySystem& sys, const Tang
     result.end = std::move(end);
     result.event_index = index;
     result.evaluations = rk4.evaluations();
-    if (options.observer) options.observer(result.end);
+    if (options.observer && options.observe_end) options.observer(result.end);
     return result;
   };
 

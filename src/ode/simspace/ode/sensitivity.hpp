@@ -98,6 +98,7 @@ struct SensitivityOptions {
   /// Called at the grid times with the dense output and its tangent at that fixed time
   /// (dt = 0), and once at the end (its total tangents). May be empty.
   std::function<void(const TangentPoint&)> observer{};
+  bool observe_end = true;  ///< whether the observer is also called at the end
   long max_steps = 10'000'000;  ///< steps after which the call gives up (> 0)
 };
 

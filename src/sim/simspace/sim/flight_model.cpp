@@ -275,10 +275,10 @@ void FlightSystem::derivatives(double t, const VecX& x, VecX& dxdt) {
 }
 
 void FlightSystem::tangent_derivatives(double t, const VecX& x, const RowVecX& dt, const MatX& dx,
-                                       const RowVecX& dt_phase_start, VecX& dxdt, MatX& d_dxdt,
-                                       const flow::TangentOptions& options) {
+                                       const flow::DiscreteTangent& instants, VecX& dxdt,
+                                       MatX& d_dxdt, const flow::TangentOptions& options) {
   const Eigen::Index m = dt.size();
-  if (dx.rows() != x.size() || dx.cols() != m || dt_phase_start.size() != m) {
+  if (dx.rows() != x.size() || dx.cols() != m || instants.phase_start.size() != m) {
     throw InputError("dx", "expected tangents of " + std::to_string(x.size()) + " x " +
                                std::to_string(m) + " and a phase-start tangent of " +
                                std::to_string(m));
@@ -288,7 +288,8 @@ void FlightSystem::tangent_derivatives(double t, const VecX& x, const RowVecX& d
     tangent_.emplace(model_.registry(), static_cast<int>(m));
   }
   MatX& d = tangent_->all();
-  d.row(static_cast<Eigen::Index>(t_phase_offset_)) = dt - dt_phase_start;
+  tangent_->discrete() = instants;
+  d.row(static_cast<Eigen::Index>(t_phase_offset_)) = dt - instants.phase_start;
   for (const StateCopy& c : copies_) {
     d.middleRows(static_cast<Eigen::Index>(c.state), c.size) = dx.middleRows(c.x_offset, c.size);
   }
@@ -297,6 +298,12 @@ void FlightSystem::tangent_derivatives(double t, const VecX& x, const RowVecX& d
     d_dxdt.middleRows(c.x_offset, c.size) =
         d.middleRows(static_cast<Eigen::Index>(c.derivative), c.size);
   }
+}
+
+void FlightSystem::use_discrete(const DiscreteState& ds) {
+  ws_.set_discrete(ds);
+  phase_start_s_ = ds.phase_start_s();  // t_phase follows the moved start
+  memo_valid_ = false;
 }
 
 const flow::TangentWorkspace& FlightSystem::tangent() const {

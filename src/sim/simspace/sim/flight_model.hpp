@@ -93,13 +93,17 @@ class FlightSystem final : public ode::System {
   void derivatives(double t, const VecX& x, VecX& dxdt) override;
 
   /// f(t, x) into dxdt and its tangents along the m columns of (dt, dx) into d_dxdt (n x m):
-  /// f_t dt + f_x dx, through the phase's blocks (flow/tangent.hpp: exact where a block has an
-  /// exact tangent, central differences of the block otherwise). `dt_phase_start` is the
-  /// tangent of the phase's start time (t_phase = t - start). The discrete state's instants
-  /// (ignition times, the phase's start attitude) are held: their tangents are not carried.
+  /// f_t dt + f_x dx + f_instants d_instants, through the phase's blocks (flow/tangent.hpp:
+  /// exact where a block has an exact tangent, central differences of the block otherwise).
+  /// `instants` are the tangents of the discrete state's instants (the phase's start time,
+  /// the ignition times, the start attitude; t_phase = t - start).
   void tangent_derivatives(double t, const VecX& x, const RowVecX& dt, const MatX& dx,
-                           const RowVecX& dt_phase_start, VecX& dxdt, MatX& d_dxdt,
+                           const flow::DiscreteTangent& instants, VecX& dxdt, MatX& d_dxdt,
                            const flow::TangentOptions& options = {});
+  /// Evaluates with `ds` as the discrete state instead of the phase's, and t_phase from its
+  /// phase start (until set_phase or use_discrete again; forgets the memo): the phase's
+  /// blocks with moved instants.
+  void use_discrete(const DiscreteState& ds);
   /// The tangents of every variable at the last tangent_derivatives call (NumericalError
   /// before the first).
   const flow::TangentWorkspace& tangent() const;

@@ -6,12 +6,36 @@
 
 namespace simspace::sim {
 
-FlightTangentSystem::FlightTangentSystem(FlightSystem& system, int m, RowVecX dt_phase_start,
+FlightTangentSystem::FlightTangentSystem(FlightSystem& system, int m,
+                                         flow::DiscreteTangent instants,
                                          flow::TangentOptions options)
-    : system_(system), m_(m), dt_phase_start_(std::move(dt_phase_start)), options_(options) {
-  if (m < 1 || dt_phase_start_.size() != m) {
-    throw InputError("directions", "expected m >= 1 and a phase-start tangent of m entries");
+    : system_(system), m_(m), instants_(std::move(instants)), options_(options) {
+  if (m < 1 || instants_.phase_start.size() != m) {
+    throw InputError("directions", "expected m >= 1 and instants' tangents of m columns");
   }
+}
+
+void FlightTangentSystem::add_parameter(int j, FlightSystem& plus, FlightSystem& minus,
+                                        double step) {
+  if (j < 0 || j >= m_ || !(step > 0.0)) {
+    throw InputError("parameters", "expected a direction in [0, m) and a step > 0");
+  }
+  parameters_.push_back({j, &plus, &minus, step});
+}
+
+void FlightTangentSystem::tangent_derivatives(double t, const VecX& x, const RowVecX& dt,
+                                              const MatX& dx, VecX& dxdt, MatX& d_dxdt) {
+  for (const Parameter& p : parameters_) {
+    f_plus_.resize(x.size());
+    f_minus_.resize(x.size());
+    p.plus->derivatives(t, x, f_plus_);
+    p.minus->derivatives(t, x, f_minus_);
+    // df/dp_j at fixed state and instants; the tangent through the blocks is added below.
+    d_dxdt.col(p.column) = (f_plus_ - f_minus_) / (2.0 * p.step);
+  }
+  MatX partial = d_dxdt;
+  system_.tangent_derivatives(t, x, dt, dx, instants_, dxdt, d_dxdt, options_);
+  for (const Parameter& p : parameters_) d_dxdt.col(p.column) += partial.col(p.column);
 }
 
 ode::EventPartials variable_partials(FlightSystem& system, VarId id, double t, const VecX& x,
@@ -23,7 +47,9 @@ ode::EventPartials variable_partials(FlightSystem& system, VarId id, double t, c
   dx.rightCols(n).setIdentity();
   VecX f(n);
   MatX df(n, n + 1);
-  system.tangent_derivatives(t, x, dt, dx, RowVecX::Zero(n + 1), f, df, options);
+  system.tangent_derivatives(t, x, dt, dx,
+                             flow::DiscreteTangent::zero(0, static_cast<int>(n + 1)), f, df,
+                             options);
   const RowVecX row = system.tangent().of(id).row(0);
   ode::EventPartials out;
   out.g_t = row[0];

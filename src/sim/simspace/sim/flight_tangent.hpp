@@ -3,18 +3,28 @@
 /// (a state transition matrix when the directions are the initial state's components), and
 /// events on a flight variable with the partial derivatives the sensitivity loop needs.
 
+#include <vector>
+
 #include "simspace/flow/tangent.hpp"
 #include "simspace/ode/sensitivity.hpp"
 #include "simspace/sim/flight_model.hpp"
 
 namespace simspace::sim {
 
-/// The phase set on `system` (FlightSystem::set_phase) with m tangent directions; the phase's
-/// start time has tangent dt_phase_start (1 x m; zero for a start that does not move).
+/// The phase set on `system` (FlightSystem::set_phase) with m tangent directions; the
+/// discrete state's instants have the tangents `instants` (zero for instants that do not
+/// move). A direction j may also be a parameter of the right-hand side itself: set with
+/// add_parameter, its column gains df/dp_j by central differences of two systems flown with
+/// p_j moved by +step and -step (the same phase and discrete state, evaluated at the same
+/// point).
 class FlightTangentSystem final : public ode::SensitivitySystem {
  public:
-  FlightTangentSystem(FlightSystem& system, int m, RowVecX dt_phase_start,
+  FlightTangentSystem(FlightSystem& system, int m, flow::DiscreteTangent instants,
                       flow::TangentOptions options = {});
+
+  /// Direction j is a parameter: plus and minus are `system`'s mission with it moved by
+  /// +step and -step, on the same phase (they must outlive this).
+  void add_parameter(int j, FlightSystem& plus, FlightSystem& minus, double step);
 
   int dimension() const override { return system_.dimension(); }
   int second_order_size() const override { return system_.second_order_size(); }
@@ -23,15 +33,21 @@ class FlightTangentSystem final : public ode::SensitivitySystem {
     system_.derivatives(t, x, dxdt);
   }
   void tangent_derivatives(double t, const VecX& x, const RowVecX& dt, const MatX& dx,
-                           VecX& dxdt, MatX& d_dxdt) override {
-    system_.tangent_derivatives(t, x, dt, dx, dt_phase_start_, dxdt, d_dxdt, options_);
-  }
+                           VecX& dxdt, MatX& d_dxdt) override;
 
  private:
+  struct Parameter {
+    int column;
+    FlightSystem* plus;
+    FlightSystem* minus;
+    double step;
+  };
   FlightSystem& system_;
   int m_;
-  RowVecX dt_phase_start_;
+  flow::DiscreteTangent instants_;
   flow::TangentOptions options_;
+  std::vector<Parameter> parameters_;
+  VecX f_plus_, f_minus_;
 };
 
 /// The partial derivatives of the scalar flight variable `id` at (t, x) in the current phase

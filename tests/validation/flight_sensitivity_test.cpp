@@ -1,0 +1,169 @@
+/// Sensitivities of whole flights from one run (sim/flight_sensitivity.hpp) against central
+/// differences of whole runs (run_mission) with a step study: the SLV-3 mission of the
+/// optimisation examples, with design parameters whose effects cross its staging events, its
+/// phase ending on an altitude, its burnouts and its coast to apogee.
+
+#include "simspace/sim/flight_sensitivity.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "simspace/io/config_loader.hpp"
+#include "simspace/io/mission_parameters.hpp"
+#include "simspace/sim/flight_model.hpp"
+#include "simspace/sim/run.hpp"
+#include "simspace_testing.hpp"
+
+namespace simspace::sim {
+namespace {
+
+/// Agreement asked of the sensitivities against the studied central differences.
+constexpr double k_rel_tol = 1e-6;
+
+struct Design {
+  std::string key;
+  double scale_si;  ///< a typical change: the step study's largest step and the f_p step's unit
+};
+
+/// The mission with its design keys, and the two missions of each parameter.
+struct Flights {
+  std::unique_ptr<io::MissionParameters> parameters;
+  VecX nominal;
+  std::vector<std::unique_ptr<FlightModel>> models;  // nominal, then +/- per parameter
+  std::vector<ParameterModels> moved;
+};
+
+/// The optimisation example's fixed-step runs (rk4 at 0.5 s, the coast at 5 s) in 3-DOF; in
+/// 6-DOF the attitude dynamics need 0.05 s (at 5 s the spinning coast diverges). Events are
+/// located to 1e-12 s so that the differences see no bracket noise.
+std::vector<std::string> run_settings(int dof) {
+  if (dof == 6) {
+    return {"simulation.dof=6", "simulation.integrator={method: rk4, step: 0.05 s}",
+            "simulation.event_tolerance=1e-12 s"};
+  }
+  return {"simulation.dof=3", "simulation.integrator={method: rk4, step: 0.5 s}",
+          "simulation.event_tolerance=1e-12 s", "phases[8].integrator={step: 5 s}"};
+}
+
+std::unique_ptr<FlightModel> model_at(io::MissionParameters& p, const VecX& values) {
+  return std::make_unique<FlightModel>(p.apply(std::span<const double>(values.data(),
+                                                                      values.size())));
+}
+
+Flights make_setup(int dof, const std::vector<Design>& designs) {
+  Flights s;
+  std::vector<std::string> keys;
+  for (const Design& d : designs) keys.push_back(d.key);
+  s.parameters = std::make_unique<io::MissionParameters>(
+      io::load_config(testing::source_dir() / "examples/optimize/slv3_400km_mission.yaml",
+                      run_settings(dof)),
+      keys, "flight_sensitivity_test");
+  s.nominal = VecX(static_cast<Eigen::Index>(designs.size()));
+  for (std::size_t i = 0; i < designs.size(); ++i) {
+    s.nominal[static_cast<Eigen::Index>(i)] = s.parameters->value_si(i);
+  }
+  s.models.push_back(model_at(*s.parameters, s.nominal));
+  for (std::size_t i = 0; i < designs.size(); ++i) {
+    const double step = 1e-5 * designs[i].scale_si;
+    VecX v = s.nominal;
+    v[static_cast<Eigen::Index>(i)] += step;
+    s.models.push_back(model_at(*s.parameters, v));
+    v[static_cast<Eigen::Index>(i)] -= 2.0 * step;
+    s.models.push_back(model_at(*s.parameters, v));
+    ParameterModels pm;
+    pm.plus = s.models[s.models.size() - 2].get();
+    pm.minus = s.models.back().get();
+    pm.step = step;
+    const long phase = s.parameters->phase_of(i);
+    if (phase >= 0) pm.only_phase = static_cast<std::size_t>(phase);
+    s.moved.push_back(pm);
+  }
+  return s;
+}
+
+/// (final state, final time) of a whole run at `values`.
+VecX run_end(io::MissionParameters& p, const VecX& values) {
+  const auto model = model_at(p, values);
+  const RunResult r = run_mission(*model);
+  EXPECT_EQ(r.reason, StopReason::completed);
+  VecX out(r.final_state.size() + 1);
+  out << r.final_state, r.final_time_s;
+  return out;
+}
+
+/// Central differences of run_end along parameter i with a step study: steps scale x 1e-1 ..
+/// 1e-5; of two neighbouring steps whose estimates agree best, the finer one's.
+VecX studied_differences(io::MissionParameters& p, const VecX& nominal, Eigen::Index i,
+                         double scale) {
+  std::vector<VecX> estimates;
+  for (double f : {1e-1, 1e-2, 1e-3, 1e-4, 1e-5}) {
+    const double h = f * scale;
+    VecX hi = nominal, lo = nominal;
+    hi[i] += h;
+    lo[i] -= h;
+    estimates.push_back((run_end(p, hi) - run_end(p, lo)) / (2.0 * h));
+  }
+  std::size_t best = 1;
+  double least = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 1; k < estimates.size(); ++k) {
+    const double d = (estimates[k] - estimates[k - 1]).norm() /
+                     std::max(estimates[k].norm(), 1e-300);
+    if (d < least) {
+      least = d;
+      best = k;
+    }
+  }
+  return estimates[best];
+}
+
+void check_against_differences(int dof, const std::vector<Design>& designs) {
+  Flights s = make_setup(dof, designs);
+  const SensitivityRunResult r = fly_sensitivities(*s.models[0], s.moved);
+  ASSERT_EQ(r.reason, StopReason::completed) << r.message;
+  const RunResult plain = run_mission(*s.models[0]);
+  EXPECT_NEAR(r.final.t, plain.final_time_s, 1e-9);
+  EXPECT_LE((r.final.x - plain.final_state).norm(), 1e-6 * plain.final_state.norm());
+  for (std::size_t i = 0; i < designs.size(); ++i) {
+    const Eigen::Index j = static_cast<Eigen::Index>(i);
+    const VecX fd = studied_differences(*s.parameters, s.nominal, j, designs[i].scale_si);
+    VecX sens(fd.size());
+    sens << r.final.dx.col(j), r.final.dt[j];
+    // The state's components have different units: compare position, velocity, time apart.
+    const int n = static_cast<int>(r.final.x.size());
+    auto part = [&](const VecX& v, int from, int count) { return v.segment(from, count); };
+    for (auto [from, count, name] :
+         {std::tuple{0, 3, "position"}, std::tuple{3, 3, "velocity"}, std::tuple{n, 1, "time"}}) {
+      const double ref = part(fd, from, count).norm();
+      EXPECT_LE((part(sens, from, count) - part(fd, from, count)).norm(),
+                k_rel_tol * std::max(ref, 1e-12))
+          << dof << "-DOF d(" << name << ")/d(" << designs[i].key << "): "
+          << part(sens, from, count).transpose() << " vs " << part(fd, from, count).transpose();
+    }
+  }
+}
+
+const std::vector<Design>& slv3_designs() {
+  static const std::vector<Design> d = {
+      {"vehicle.items[0].mass", 10.0},                     // payload [kg]: every phase
+      {"phases[1].guidance.pitch_kick.angle", 0.0174533},  // [rad], crosses every staging
+      {"phases[5].guidance.pitch_rate.rate", 0.001745},    // [rad/s], stage 2
+      {"phases[8].guidance.hold_attitude.yaw", 0.0174533},  // [rad], the coast to apogee
+  };
+  return d;
+}
+
+TEST(FlightSensitivity, Slv3In3DofMatchesCentralDifferencesOfWholeRuns) {
+  check_against_differences(3, slv3_designs());
+}
+
+TEST(FlightSensitivity, Slv3In6DofMatchesCentralDifferencesOfWholeRuns) {
+  check_against_differences(6, slv3_designs());
+}
+
+}  // namespace
+}  // namespace simspace::sim
