@@ -24,6 +24,10 @@ namespace {
 
 /// Agreement asked of the sensitivities against the studied central differences.
 constexpr double k_rel_tol = 1e-6;
+/// Absolute allowances over a design's typical change (Design::scale_si).
+constexpr double k_allowance_m = 1e-3;
+constexpr double k_allowance_m_s = 1e-6;
+constexpr double k_allowance_s = 1e-5;
 
 struct Design {
   std::string key;
@@ -55,13 +59,13 @@ std::unique_ptr<FlightModel> model_at(io::MissionParameters& p, const VecX& valu
                                                                       values.size())));
 }
 
-Flights make_setup(int dof, const std::vector<Design>& designs) {
+Flights make_setup(const std::string& mission, const std::vector<std::string>& settings,
+                   const std::vector<Design>& designs) {
   Flights s;
   std::vector<std::string> keys;
   for (const Design& d : designs) keys.push_back(d.key);
   s.parameters = std::make_unique<io::MissionParameters>(
-      io::load_config(testing::source_dir() / "examples/optimize/slv3_400km_mission.yaml",
-                      run_settings(dof)),
+      io::load_config(testing::source_dir() / mission, settings),
       keys, "flight_sensitivity_test");
   s.nominal = VecX(static_cast<Eigen::Index>(designs.size()));
   for (std::size_t i = 0; i < designs.size(); ++i) {
@@ -121,8 +125,10 @@ VecX studied_differences(io::MissionParameters& p, const VecX& nominal, Eigen::I
   return estimates[best];
 }
 
-void check_against_differences(int dof, const std::vector<Design>& designs) {
-  Flights s = make_setup(dof, designs);
+void check_against_differences(const std::string& mission, const std::vector<std::string>& settings,
+                               const std::vector<Design>& designs) {
+  Flights s = make_setup(mission, settings, designs);
+  const std::string dof = settings.front();
   const SensitivityRunResult r = fly_sensitivities(*s.models[0], s.moved);
   ASSERT_EQ(r.reason, StopReason::completed) << r.message;
   const RunResult plain = run_mission(*s.models[0]);
@@ -136,12 +142,17 @@ void check_against_differences(int dof, const std::vector<Design>& designs) {
     // The state's components have different units: compare position, velocity, time apart.
     const int n = static_cast<int>(r.final.x.size());
     auto part = [&](const VecX& v, int from, int count) { return v.segment(from, count); };
-    for (auto [from, count, name] :
-         {std::tuple{0, 3, "position"}, std::tuple{3, 3, "velocity"}, std::tuple{n, 1, "time"}}) {
+    // 1e-6 relative, plus an absolute allowance for derivatives that are nought in truth
+    // (the launch time's effect on the final time: the flight is the same in the rotating
+    // frame), where both sides are rounding: a millimetre, a micrometre per second and ten
+    // microseconds over the design's typical change.
+    for (auto [from, count, name, allowance] :
+         {std::tuple{0, 3, "position", k_allowance_m}, std::tuple{3, 3, "velocity", k_allowance_m_s},
+          std::tuple{n, 1, "time", k_allowance_s}}) {
       const double ref = part(fd, from, count).norm();
       EXPECT_LE((part(sens, from, count) - part(fd, from, count)).norm(),
-                k_rel_tol * std::max(ref, 1e-12))
-          << dof << "-DOF d(" << name << ")/d(" << designs[i].key << "): "
+                k_rel_tol * ref + allowance / designs[i].scale_si)
+          << dof << ": d(" << name << ")/d(" << designs[i].key << "): "
           << part(sens, from, count).transpose() << " vs " << part(fd, from, count).transpose();
     }
   }
@@ -157,12 +168,56 @@ const std::vector<Design>& slv3_designs() {
   return d;
 }
 
+constexpr const char* k_slv3 = "examples/optimize/slv3_400km_mission.yaml";
+
 TEST(FlightSensitivity, Slv3In3DofMatchesCentralDifferencesOfWholeRuns) {
-  check_against_differences(3, slv3_designs());
+  check_against_differences(k_slv3, run_settings(3), slv3_designs());
 }
 
 TEST(FlightSensitivity, Slv3In6DofMatchesCentralDifferencesOfWholeRuns) {
-  check_against_differences(6, slv3_designs());
+  check_against_differences(k_slv3, run_settings(6), slv3_designs());
+}
+
+/// Delta II: nine strap-ons, a linear-tangent first burn with a free duration, a coast, a
+/// second burn held at a free attitude; the launch azimuth and the launch time (the earth's
+/// rotation angle at the epoch) move every phase.
+const std::vector<Design>& delta2_designs() {
+  static const std::vector<Design> d = {
+      {"vehicle.items[0].mass", 100.0},
+      {"phases[1].guidance.pitch_kick.angle", 0.0174533},
+      {"phases[8].guidance.pitch_rate.rate", 1.745e-4},
+      {"phases[10].guidance.linear_tangent.a", 0.1},
+      {"phases[10].end.time_in_phase", 10.0},
+      {"phases[11].guidance.hold_attitude.yaw", 0.0174533},
+      {"phases[12].end.time_in_phase", 1.0},
+      {"launch.azimuth", 0.0174533},
+      {"environment.rotation_angle_at_epoch", 0.0174533},
+  };
+  return d;
+}
+
+constexpr const char* k_delta2 = "examples/delta2/mission.yaml";
+
+TEST(FlightSensitivity, Delta2In3DofMatchesCentralDifferencesOfWholeRuns) {
+  check_against_differences(k_delta2,
+                            {"simulation.dof=3", "simulation.integrator={method: rk4, step: 0.5 s}",
+                             "simulation.event_tolerance=1e-12 s"},
+                            delta2_designs());
+}
+
+TEST(FlightSensitivity, Delta2In6DofMatchesCentralDifferencesOfWholeRuns) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "about 4 minutes under AddressSanitizer; the other three cover its code";
+#endif
+  // Without the kick angle: in 6-DOF the pitch-over ends where the controlled alpha_p crosses
+  // its value almost tangentially, and the differences of that end time grow as 1/h (55, 51,
+  // -70, -1,280, -13,380 s/rad at h = 1e-3 .. 1e-7 rad): no derivative to compare with.
+  std::vector<Design> designs = delta2_designs();
+  designs.erase(designs.begin() + 1);
+  check_against_differences(k_delta2,
+                            {"simulation.dof=6", "simulation.integrator={method: rk4, step: 0.05 s}",
+                             "simulation.event_tolerance=1e-12 s"},
+                            designs);
 }
 
 }  // namespace
