@@ -36,6 +36,7 @@ class AerodynamicsBlock final : public flow::Block {
                     AeroWiring wiring);
 
  private:
+  bool uses_time_or_instants() const noexcept override { return false; }
   void do_evaluate(double t_s, flow::Workspace& ws) const override;
   FlightVariables v_;
   std::shared_ptr<const vehicle::AeroModel> model_;
@@ -50,6 +51,7 @@ class AeroMomentBlock final : public flow::Block {
   explicit AeroMomentBlock(const FlightVariables& v);
 
  private:
+  bool uses_time_or_instants() const noexcept override { return false; }
   void do_evaluate(double t_s, flow::Workspace& ws) const override;
   FlightVariables v_;
 };

@@ -14,6 +14,7 @@ class AirDataBlock final : public flow::Block {
   explicit AirDataBlock(const FlightVariables& v);
 
  private:
+  bool uses_time_or_instants() const noexcept override { return false; }
   void do_evaluate(double t_s, flow::Workspace& ws) const override;
   bool has_exact_tangent() const noexcept override { return true; }
   void do_evaluate_tangent(double t_s, const RowVecX& dt, const flow::Workspace& ws,

@@ -19,6 +19,7 @@ class AtmosphereBlock final : public flow::Block {
   AtmosphereBlock(const FlightVariables& v, std::shared_ptr<const env::Atmosphere> atmosphere);
 
  private:
+  bool uses_time_or_instants() const noexcept override { return false; }
   void do_evaluate(double t_s, flow::Workspace& ws) const override;
   FlightVariables v_;
   std::shared_ptr<const env::Atmosphere> atmosphere_;

@@ -14,6 +14,7 @@ class AttitudeBlock final : public flow::Block {
   explicit AttitudeBlock(const FlightVariables& v);
 
  private:
+  bool uses_time_or_instants() const noexcept override { return false; }
   void do_evaluate(double t_s, flow::Workspace& ws) const override;
   FlightVariables v_;
 };
@@ -25,6 +26,7 @@ class AirRelativeRatesBlock final : public flow::Block {
   AirRelativeRatesBlock(const FlightVariables& v, double earth_rate_rad_s);
 
  private:
+  bool uses_time_or_instants() const noexcept override { return false; }
   void do_evaluate(double t_s, flow::Workspace& ws) const override;
   FlightVariables v_;
   double earth_rate_rad_s_;

@@ -18,6 +18,7 @@ class TranslationalMotion final : public flow::Block {
   TranslationalMotion(const FlightVariables& v, std::vector<VarId> forces_body);
 
  private:
+  bool uses_time_or_instants() const noexcept override { return false; }
   void do_evaluate(double t_s, flow::Workspace& ws) const override;
   bool has_exact_tangent() const noexcept override { return true; }
   void do_evaluate_tangent(double t_s, const RowVecX& dt, const flow::Workspace& ws,
@@ -36,6 +37,7 @@ class RotationalMotion final : public flow::Block {
                    bool inertia_rate_term);
 
  private:
+  bool uses_time_or_instants() const noexcept override { return false; }
   void do_evaluate(double t_s, flow::Workspace& ws) const override;
   FlightVariables v_;
   std::vector<VarId> moments_;

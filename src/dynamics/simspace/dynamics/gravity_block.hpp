@@ -16,6 +16,7 @@ class GravityBlock final : public flow::Block {
   GravityBlock(const FlightVariables& v, std::shared_ptr<const env::Gravity> gravity);
 
  private:
+  bool uses_time_or_instants() const noexcept override { return false; }
   void do_evaluate(double t_s, flow::Workspace& ws) const override;
   FlightVariables v_;
   std::shared_ptr<const env::Gravity> gravity_;

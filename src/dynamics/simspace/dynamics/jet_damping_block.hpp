@@ -15,6 +15,7 @@ class JetDampingBlock final : public flow::Block {
   JetDampingBlock(const FlightVariables& v, bool enabled);
 
  private:
+  bool uses_time_or_instants() const noexcept override { return false; }
   void do_evaluate(double t_s, flow::Workspace& ws) const override;
   FlightVariables v_;
   bool enabled_;

@@ -20,6 +20,7 @@ class MassPropertiesBlock final : public flow::Block {
                       std::size_t tank_count);
 
  private:
+  bool uses_time_or_instants() const noexcept override { return false; }
   void do_evaluate(double t_s, flow::Workspace& ws) const override;
   FlightVariables v_;
   std::shared_ptr<const vehicle::AttachedMassModel> model_;
@@ -36,6 +37,7 @@ class InertiaRateBlock final : public flow::Block {
                    std::size_t tank_count);
 
  private:
+  bool uses_time_or_instants() const noexcept override { return false; }
   void do_evaluate(double t_s, flow::Workspace& ws) const override;
   FlightVariables v_;
   std::shared_ptr<const vehicle::AttachedMassModel> model_;

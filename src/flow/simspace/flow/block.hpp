@@ -44,6 +44,10 @@ class Block {
   /// automatic differentiation of templated equations); when not, flow::block_tangent takes
   /// them by central differences of do_evaluate (tangent.hpp).
   virtual bool has_exact_tangent() const noexcept { return false; }
+  /// Whether the outputs can depend on the time argument of evaluate or on the discrete
+  /// state's instants (ignition times, phase start, start attitude) other than through the
+  /// declared reads. When not, the difference tangent skips its time-and-instants directions.
+  virtual bool uses_time_or_instants() const noexcept { return true; }
   /// Writes the tangents of the block's outputs from those of its inputs, at time t_s whose
   /// tangent is dt; `ws` holds the nominal values. Only for a block with an exact tangent
   /// (InputError otherwise).

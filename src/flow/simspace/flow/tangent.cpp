@@ -35,9 +35,10 @@ TangentWorkspace::TangentWorkspace(const VariableRegistry& registry, int m) {
 
 namespace {
 
-/// The slots of `ids` in `ws`: their offsets in the array, one per double.
-std::vector<std::size_t> slot_indices(const Workspace& ws, const std::vector<VarId>& ids) {
-  std::vector<std::size_t> out;
+/// The slots of `ids` in `ws` into `out`: their offsets in the array, one per double.
+void slot_indices(const Workspace& ws, const std::vector<VarId>& ids,
+                  std::vector<std::size_t>& out) {
+  out.clear();
   const double* base = ws.values().data();
   for (VarId id : ids) {
     const std::span<const double> v = ws.view(id);
@@ -45,7 +46,6 @@ std::vector<std::size_t> slot_indices(const Workspace& ws, const std::vector<Var
       out.push_back(static_cast<std::size_t>(v.data() - base) + k);
     }
   }
-  return out;
 }
 
 /// The step of the directional difference along column j of the time and the discrete
@@ -66,14 +66,21 @@ double instant_step(double t, const RowVecX& dt, const DiscreteTangent& d, Eigen
 /// are not moved.
 void differences_tangent(const Block& block, double t, const RowVecX& dt, Workspace& ws,
                          TangentWorkspace& tangent, double rel) {
-  const std::vector<std::size_t> reads = slot_indices(ws, block.reads());
-  const std::vector<std::size_t> writes = slot_indices(ws, block.writes());
+  TangentWorkspace::Scratch& sc = tangent.scratch();
+  slot_indices(ws, block.reads(), sc.reads);
+  slot_indices(ws, block.writes(), sc.writes);
+  const std::vector<std::size_t>& reads = sc.reads;
+  const std::vector<std::size_t>& writes = sc.writes;
   std::span<double> v = ws.values();
   MatX& d = tangent.all();
   const Eigen::Index m = d.cols();
-  std::vector<double> write0(writes.size()), plus(writes.size());
+  std::vector<double>& write0 = sc.write0;
+  std::vector<double>& plus = sc.plus;
+  write0.resize(writes.size());
+  plus.resize(writes.size());
   for (std::size_t i = 0; i < writes.size(); ++i) write0[i] = v[writes[i]];
-  MatX out = MatX::Zero(static_cast<Eigen::Index>(writes.size()), m);
+  MatX& out = sc.out;
+  out.setZero(static_cast<Eigen::Index>(writes.size()), m);
   const DiscreteState* original_ds = nullptr;  // set while a moved discrete state is in ws
   // Adds J_k (the outputs' slope in one input, `move` setting it to nominal + h) times `row`.
   auto add_column = [&](const auto& move, double h, const RowVecX& row) {
@@ -97,7 +104,7 @@ void differences_tangent(const Block& block, double t, const RowVecX& dt, Worksp
     }
     const DiscreteTangent& dd = tangent.discrete();
     const double t0 = t;
-    for (Eigen::Index j = 0; j < m; ++j) {
+    for (Eigen::Index j = 0; j < m && block.uses_time_or_instants(); ++j) {
       if (dt[j] == 0.0 && dd.fixed(j)) continue;
       const double h = instant_step(t0, dt, dd, j, rel);
       const RowVecX unit = RowVecX::Unit(m, j);
@@ -138,7 +145,8 @@ void block_tangent(const Block& block, double t, const RowVecX& dt, Workspace& w
                                        " directions, the workspace's " +
                                        std::to_string(tangent.directions()));
   }
-  if (options.exact_blocks && block.has_exact_tangent()) {
+  if (options.exact_blocks && block.has_exact_tangent() &&
+      tangent.directions() <= k_max_exact_directions) {
     block.evaluate_tangent(t, dt, ws, tangent);
     return;
   }
@@ -155,8 +163,9 @@ void run_tangent(const Sequence& sequence, double t, const RowVecX& dt, Workspac
 namespace {
 
 AutoDiff seeded(double value, const Eigen::Ref<const RowVecX>& row) {
-  if (!std::isfinite(value)) return AutoDiff(value, Eigen::VectorXd::Zero(row.size()));
-  return AutoDiff(value, row.transpose());
+  AutoDiff::DerType d = row.transpose();
+  if (!std::isfinite(value)) d.setZero();
+  return AutoDiff(value, d);
 }
 
 /// The derivative row of `value`: zero for a constant, where the value is undefined, and

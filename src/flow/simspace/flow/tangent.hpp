@@ -30,8 +30,13 @@
 
 namespace simspace::flow {
 
-/// The automatic-differentiation scalar of the exact block tangents.
-using AutoDiff = Eigen::AutoDiffScalar<Eigen::VectorXd>;
+/// The most directions the exact block tangents carry; with more, every block is differenced.
+inline constexpr int k_max_exact_directions = 32;
+
+/// The automatic-differentiation scalar of the exact block tangents: its derivatives are
+/// stored inline (at most k_max_exact_directions), so that no operation allocates.
+using AutoDiff = Eigen::AutoDiffScalar<
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, k_max_exact_directions, 1>>;
 
 /// The derivatives along the m directions of the discrete state's instants, which move with p
 /// when the events that set them do: the phase's start time, each motor's ignition time and
@@ -73,6 +78,18 @@ class TangentWorkspace {
   std::vector<std::pair<std::size_t, std::size_t>> slots_;  // (offset, size) per variable
   MatX d_;
   DiscreteTangent discrete_;
+
+ public:
+  /// Buffers of the difference fallback, reused from block to block (no allocation).
+  struct Scratch {
+    std::vector<std::size_t> reads, writes;
+    std::vector<double> write0, plus;
+    MatX out;
+  };
+  Scratch& scratch() noexcept { return scratch_; }
+
+ private:
+  Scratch scratch_;
 };
 
 /// How block_tangent and run_tangent take the tangents.

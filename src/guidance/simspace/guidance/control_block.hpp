@@ -24,6 +24,7 @@ class ControlBlock final : public flow::Block {
                double actuator_time_constant_s);
 
  private:
+  bool uses_time_or_instants() const noexcept override { return false; }
   void do_evaluate(double t_s, flow::Workspace& ws) const override;
   dynamics::FlightVariables v_;
   std::shared_ptr<const ControlLaw> law_;
