@@ -13,6 +13,7 @@
 
 #include "simspace/io/config_loader.hpp"
 #include "simspace/io/mission_parameters.hpp"
+#include "simspace/io/sensitivity_missions.hpp"
 #include "simspace/sim/flight_model.hpp"
 #include "simspace/sim/flight_sensitivity.hpp"
 #include "simspace/sim/run.hpp"
@@ -21,18 +22,11 @@ namespace {
 
 namespace io = simspace::io;
 namespace sim = simspace::sim;
-using simspace::VecX;
 
 struct Slv3 {
   std::unique_ptr<io::MissionParameters> parameters;
-  std::vector<std::unique_ptr<sim::FlightModel>> models;  // nominal, then +/- per variable
-  std::vector<sim::ParameterModels> moved;
+  io::SensitivityMissions missions;
 };
-
-std::unique_ptr<sim::FlightModel> model_at(io::MissionParameters& p, const VecX& v) {
-  return std::make_unique<sim::FlightModel>(
-      p.apply(std::span<const double>(v.data(), static_cast<std::size_t>(v.size()))));
-}
 
 Slv3 slv3() {
   const std::vector<std::string> keys = {
@@ -49,33 +43,18 @@ Slv3 slv3() {
                           "examples/optimize/slv3_400km_mission.yaml",
                       settings),
       keys, "bench");
-  VecX v(static_cast<Eigen::Index>(keys.size()));
+  std::vector<double> values, steps;
   for (std::size_t i = 0; i < keys.size(); ++i) {
-    v[static_cast<Eigen::Index>(i)] = s.parameters->value_si(i);
+    values.push_back(s.parameters->value_si(i));
+    steps.push_back(1e-5 * scales[i]);
   }
-  s.models.push_back(model_at(*s.parameters, v));
-  for (std::size_t i = 0; i < keys.size(); ++i) {
-    const Eigen::Index j = static_cast<Eigen::Index>(i);
-    const double step = 1e-5 * scales[i];
-    VecX w = v;
-    w[j] += step;
-    s.models.push_back(model_at(*s.parameters, w));
-    w[j] -= 2.0 * step;
-    s.models.push_back(model_at(*s.parameters, w));
-    sim::ParameterModels pm;
-    pm.plus = s.models[s.models.size() - 2].get();
-    pm.minus = s.models.back().get();
-    pm.step = step;
-    const long phase = s.parameters->phase_of(i);
-    if (phase >= 0) pm.only_phase = static_cast<std::size_t>(phase);
-    s.moved.push_back(pm);
-  }
+  s.missions = io::sensitivity_missions(*s.parameters, values, steps);
   return s;
 }
 
 void BM_Slv3_PlainRun(benchmark::State& state) {
   const Slv3 s = slv3();
-  for (auto _ : state) benchmark::DoNotOptimize(sim::run_mission(*s.models[0]));
+  for (auto _ : state) benchmark::DoNotOptimize(sim::run_mission(*s.missions.nominal));
 }
 BENCHMARK(BM_Slv3_PlainRun)->Unit(benchmark::kMillisecond);
 
@@ -83,12 +62,12 @@ BENCHMARK(BM_Slv3_PlainRun)->Unit(benchmark::kMillisecond);
 void BM_Slv3_ForwardDifferenceRuns(benchmark::State& state) {
   const Slv3 s = slv3();
   for (auto _ : state) {
-    benchmark::DoNotOptimize(sim::run_mission(*s.models[0]));
-    for (std::size_t j = 0; j < s.moved.size(); ++j) {
-      benchmark::DoNotOptimize(sim::run_mission(*s.moved[j].plus));
+    benchmark::DoNotOptimize(sim::run_mission(*s.missions.nominal));
+    for (const sim::ParameterModels& p : s.missions.parameters) {
+      benchmark::DoNotOptimize(sim::run_mission(*p.plus));
     }
   }
-  state.counters["runs"] = static_cast<double>(1 + s.moved.size());
+  state.counters["runs"] = static_cast<double>(1 + s.missions.parameters.size());
 }
 BENCHMARK(BM_Slv3_ForwardDifferenceRuns)->Unit(benchmark::kMillisecond);
 
@@ -97,7 +76,7 @@ void BM_Slv3_SensitivityRun(benchmark::State& state) {
   const Slv3 s = slv3();
   long evaluations = 0;
   for (auto _ : state) {
-    const sim::SensitivityRunResult r = sim::fly_sensitivities(*s.models[0], s.moved);
+    const sim::SensitivityRunResult r = sim::fly_sensitivities(*s.missions.nominal, s.missions.parameters);
     evaluations = r.tangent_evaluations;
     benchmark::DoNotOptimize(r);
   }

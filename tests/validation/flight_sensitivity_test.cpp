@@ -15,6 +15,7 @@
 
 #include "simspace/io/config_loader.hpp"
 #include "simspace/io/mission_parameters.hpp"
+#include "simspace/io/sensitivity_missions.hpp"
 #include "simspace/sim/flight_model.hpp"
 #include "simspace/sim/run.hpp"
 #include "simspace_testing.hpp"
@@ -38,8 +39,7 @@ struct Design {
 struct Flights {
   std::unique_ptr<io::MissionParameters> parameters;
   VecX nominal;
-  std::vector<std::unique_ptr<FlightModel>> models;  // nominal, then +/- per parameter
-  std::vector<ParameterModels> moved;
+  io::SensitivityMissions missions;
 };
 
 /// The optimisation example's fixed-step runs (rk4 at 0.5 s, the coast at 5 s) in 3-DOF; in
@@ -63,30 +63,19 @@ Flights make_setup(const std::string& mission, const std::vector<std::string>& s
                    const std::vector<Design>& designs) {
   Flights s;
   std::vector<std::string> keys;
-  for (const Design& d : designs) keys.push_back(d.key);
+  std::vector<double> steps;
+  for (const Design& d : designs) {
+    keys.push_back(d.key);
+    steps.push_back(1e-5 * d.scale_si);
+  }
   s.parameters = std::make_unique<io::MissionParameters>(
-      io::load_config(testing::source_dir() / mission, settings),
-      keys, "flight_sensitivity_test");
+      io::load_config(testing::source_dir() / mission, settings), keys, "flight_sensitivity_test");
   s.nominal = VecX(static_cast<Eigen::Index>(designs.size()));
   for (std::size_t i = 0; i < designs.size(); ++i) {
     s.nominal[static_cast<Eigen::Index>(i)] = s.parameters->value_si(i);
   }
-  s.models.push_back(model_at(*s.parameters, s.nominal));
-  for (std::size_t i = 0; i < designs.size(); ++i) {
-    const double step = 1e-5 * designs[i].scale_si;
-    VecX v = s.nominal;
-    v[static_cast<Eigen::Index>(i)] += step;
-    s.models.push_back(model_at(*s.parameters, v));
-    v[static_cast<Eigen::Index>(i)] -= 2.0 * step;
-    s.models.push_back(model_at(*s.parameters, v));
-    ParameterModels pm;
-    pm.plus = s.models[s.models.size() - 2].get();
-    pm.minus = s.models.back().get();
-    pm.step = step;
-    const long phase = s.parameters->phase_of(i);
-    if (phase >= 0) pm.only_phase = static_cast<std::size_t>(phase);
-    s.moved.push_back(pm);
-  }
+  s.missions = io::sensitivity_missions(
+      *s.parameters, std::span<const double>(s.nominal.data(), designs.size()), steps);
   return s;
 }
 
@@ -129,9 +118,9 @@ void check_against_differences(const std::string& mission, const std::vector<std
                                const std::vector<Design>& designs) {
   Flights s = make_setup(mission, settings, designs);
   const std::string dof = settings.front();
-  const SensitivityRunResult r = fly_sensitivities(*s.models[0], s.moved);
+  const SensitivityRunResult r = fly_sensitivities(*s.missions.nominal, s.missions.parameters);
   ASSERT_EQ(r.reason, StopReason::completed) << r.message;
-  const RunResult plain = run_mission(*s.models[0]);
+  const RunResult plain = run_mission(*s.missions.nominal);
   EXPECT_NEAR(r.final.t, plain.final_time_s, 1e-9);
   EXPECT_LE((r.final.x - plain.final_state).norm(), 1e-6 * plain.final_state.norm());
   for (std::size_t i = 0; i < designs.size(); ++i) {
