@@ -18,6 +18,7 @@
 #include "simspace/io/sensitivity_missions.hpp"
 #include "simspace/sim/flight_model.hpp"
 #include "simspace/sim/run.hpp"
+#include "simspace/sim/trajectory.hpp"
 #include "simspace_testing.hpp"
 
 namespace simspace::sim {
@@ -159,6 +160,13 @@ const std::vector<Design>& slv3_designs() {
 
 constexpr const char* k_slv3 = "examples/optimize/slv3_400km_mission.yaml";
 
+/// The terminal columns of the chain-rule test.
+const std::vector<const char*>& terminal_columns() {
+  static const std::vector<const char*> c = {"orbit_a", "orbit_e", "orbit_i", "perigee_altitude",
+                                             "propellant"};
+  return c;
+}
+
 TEST(FlightSensitivity, Slv3In3DofMatchesCentralDifferencesOfWholeRuns) {
   check_against_differences(k_slv3, run_settings(3), slv3_designs());
 }
@@ -207,6 +215,86 @@ TEST(FlightSensitivity, Delta2In6DofMatchesCentralDifferencesOfWholeRuns) {
                             {"simulation.dof=6", "simulation.integrator={method: rk4, step: 0.05 s}",
                              "simulation.event_tolerance=1e-12 s"},
                             designs);
+}
+
+}  // namespace
+}  // namespace simspace::sim
+
+namespace simspace::sim {
+namespace {
+
+/// The terminal and path values an optimisation problem names, read from a whole run: the
+/// final row's orbit_a, orbit_e, orbit_i, perigee_altitude and propellant, and the largest
+/// qbar on the output grid (1 s).
+VecX run_values(io::MissionParameters& p, const VecX& values) {
+  const auto model = model_at(p, values);
+  const RunResult r = run_mission(*model);
+  const std::vector<double>& last = r.trajectory.rows.back();
+  VecX out(6);
+  for (int k = 0; k < 5; ++k) out[k] = last.at(column_index(terminal_columns()[k]));
+  double q_max = -1.0;
+  for (const std::vector<double>& row : r.trajectory.rows) {
+    const double t = row[column_index("t")];
+    if (t == std::round(t)) q_max = std::max(q_max, row[column_index("qbar")]);
+  }
+  out[5] = q_max;
+  return out;
+}
+
+/// Scales of the values of run_values (SI), those of the optimisation example's constraints.
+constexpr double k_value_scales[6] = {1e4, 1e-3, 0.0174533, 1e4, 100.0, 1e4};
+
+TEST(FlightSensitivity, TerminalElementsAndThePathMaximumOfQFollowByTheChainRule) {
+  const std::vector<Design>& designs = slv3_designs();
+  Flights s = make_setup(k_slv3, run_settings(3), designs);
+  SensitivityRunOptions o;
+  for (const char* c : terminal_columns()) o.columns.push_back(column_index(c));
+  o.columns.push_back(column_index("qbar"));
+  o.grid_samples = true;
+  const SensitivityRunResult r = fly_sensitivities(*s.missions.nominal, s.missions.parameters, o);
+  ASSERT_EQ(r.reason, StopReason::completed) << r.message;
+  ASSERT_FALSE(r.samples.empty());
+  const ColumnTangents& end = r.phase_end_columns.back();
+  const ColumnTangents* top = &r.samples.front();
+  for (const ColumnTangents& c : r.samples) {
+    if (c.values[5] > top->values[5]) top = &c;
+  }
+  const VecX nominal_values = run_values(*s.parameters, s.nominal);
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(end.values[static_cast<std::size_t>(k)], nominal_values[k], 1e-6 * std::abs(nominal_values[k]) + 1e-9);
+  EXPECT_EQ(top->values[5], nominal_values[5]);
+  EXPECT_GT(top->values[5], 50e3);  // a real maximum of q [Pa]
+
+  for (std::size_t i = 0; i < designs.size(); ++i) {
+    const Eigen::Index j = static_cast<Eigen::Index>(i);
+    std::vector<VecX> estimates;
+    for (double f : {1e-1, 1e-2, 1e-3, 1e-4, 1e-5}) {
+      const double h = f * designs[i].scale_si;
+      VecX hi = s.nominal, lo = s.nominal;
+      hi[j] += h;
+      lo[j] -= h;
+      estimates.push_back((run_values(*s.parameters, hi) - run_values(*s.parameters, lo)) /
+                          (2.0 * h));
+    }
+    for (int k = 0; k < 6; ++k) {
+      // The step study per value: of two neighbouring steps that agree best, the finer.
+      double least = std::numeric_limits<double>::infinity();
+      double fd = 0.0;
+      for (std::size_t e = 1; e < estimates.size(); ++e) {
+        const double d = std::abs(estimates[e][k] - estimates[e - 1][k]);
+        if (d < least) {
+          least = d;
+          fd = estimates[e][k];
+        }
+      }
+      const double sens = k < 5 ? end.d(k, j) : top->d(5, j);
+      // 1e-6 relative, plus 1e-9 of the value's scale in the optimisation example (10 km,
+      // 1e-3, 1 deg, 10 km, 100 kg, 10 kPa) per typical change of the design: for the
+      // propellant left at the end, nought in truth (the last motor burns out).
+      EXPECT_NEAR(sens, fd, k_rel_tol * std::abs(fd) + 1e-9 * k_value_scales[k] / designs[i].scale_si)
+          << "d(" << (k < 5 ? terminal_columns()[k] : "max qbar") << ")/d(" << designs[i].key
+          << ")";
+    }
+  }
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "simspace/sim/flight_tangent.hpp"
 #include "simspace/sim/phase_events.hpp"
 #include "simspace/sim/phase_runner.hpp"
+#include "simspace/sim/trajectory.hpp"
 
 namespace simspace::sim {
 namespace {
@@ -33,6 +34,7 @@ double direction_step(double t, const VecX& x, const RowVecX& dt, const MatX& dx
 }
 
 VecX mat_to_flat(const Mat3& m) { return Eigen::Map<const VecX>(m.data(), 9); }
+Mat3 flat_to_mat(const VecX& v) { return Eigen::Map<const Mat3>(v.data()); }
 
 /// One parameter's two missions, each with its own system and the current phase's blocks.
 struct Perturbed {
@@ -45,7 +47,7 @@ struct Perturbed {
 class SensitivityFlight {
  public:
   SensitivityFlight(const FlightModel& model, std::span<const ParameterModels> parameters,
-                    const std::function<void(const ode::TangentPoint&)>& on_sample);
+                    const SensitivityRunOptions& options);
   SensitivityRunResult run();
 
  private:
@@ -60,10 +62,19 @@ class SensitivityFlight {
   RowVecX scheduled_tangent(const PhaseConfig& phase, std::size_t index,
                             const std::vector<PhaseEvents>& perturbed_events);
   void shut_down_empty_tanks();
+  ColumnTangents column_tangents(const ode::TangentPoint& point);
+  /// d f / dp at point p (rows x m) of f(t, x, ds), a function of the current phase: its
+  /// Jacobian in each state component and in t by central differences (each moved by k_rel
+  /// of its own magnitude, so that a position of 6.4e6 m and a rate are both differenced
+  /// well) applied to the tangents, plus a directional difference in the instants per
+  /// direction. Leaves the system on the nominal discrete state.
+  template <typename F>
+  MatX chain_rule(const F& f, const ode::TangentPoint& p, Eigen::Index rows);
 
   const FlightModel& model_;
   std::span<const ParameterModels> parameters_;
-  const std::function<void(const ode::TangentPoint&)>& on_sample_;
+  const SensitivityRunOptions& options_;
+  std::vector<ColumnTangents>* samples_ = nullptr;  // the result's, while a phase flies
   int m_;
   FlightSystem system_;
   DiscreteState ds_;
@@ -77,10 +88,10 @@ class SensitivityFlight {
 
 SensitivityFlight::SensitivityFlight(const FlightModel& model,
                                      std::span<const ParameterModels> parameters,
-                                     const std::function<void(const ode::TangentPoint&)>& on_sample)
+                                     const SensitivityRunOptions& options)
     : model_(model),
       parameters_(parameters),
-      on_sample_(on_sample),
+      options_(options),
       m_(static_cast<int>(parameters.size())),
       system_(model),
       ds_(*model.mission().vehicle) {
@@ -124,39 +135,64 @@ void SensitivityFlight::check_phase(const PhaseConfig& phase, std::size_t k) con
   }
 }
 
+template <typename F>
+MatX SensitivityFlight::chain_rule(const F& f, const ode::TangentPoint& p, Eigen::Index rows) {
+  MatX d = MatX::Zero(rows, m_);
+  auto slope = [](const VecX& hi, const VecX& lo, double h) {
+    VecX s = (hi - lo) / (2.0 * h);
+    for (Eigen::Index r = 0; r < s.size(); ++r) {
+      if (!std::isfinite(s[r])) s[r] = 0.0;  // undefined there (NaN): no derivative
+    }
+    return s;
+  };
+  for (Eigen::Index i = 0; i < p.x.size(); ++i) {
+    if (p.dx.row(i).isZero(0.0)) continue;
+    const double h = k_rel * std::max(std::abs(p.x[i]), 1.0);
+    VecX hi = p.x, lo = p.x;
+    hi[i] += h;
+    lo[i] -= h;
+    d += slope(f(p.t, hi, ds_), f(p.t, lo, ds_), h) * p.dx.row(i);
+  }
+  if (!p.dt.isZero(0.0)) {
+    const double h = k_rel * std::max(std::abs(p.t), 1.0);
+    d += slope(f(p.t + h, p.x, ds_), f(p.t - h, p.x, ds_), h) * p.dt;
+  }
+  const RowVecX no_dt = RowVecX::Zero(m_);
+  for (Eigen::Index j = 0; j < m_; ++j) {
+    if (instants_.fixed(j)) continue;
+    const double h = direction_step(p.t, VecX(), no_dt, MatX(), instants_, j);
+    const DiscreteState plus = instants_.moved(ds_, j, h);
+    const DiscreteState minus = instants_.moved(ds_, j, -h);
+    d.col(j) += slope(f(p.t, p.x, plus), f(p.t, p.x, minus), h);
+  }
+  system_.use_discrete(ds_);
+  return d;
+}
+
 Mat3 SensitivityFlight::start_attitude(std::size_t k, MatX& attitude_tangent) {
   const MotionModel& motion = model_.motion();
   const bool after_a_phase = started_;
-  // The nominal attitude: for 3-DOF the last command, so the old phase is evaluated at its end.
-  if (after_a_phase) system_.evaluate(point_.t, point_.x);
-  VecX x = point_.x;
-  const Mat3 attitude = motion.phase_start_attitude(model_, k, x, system_.workspace());
-  attitude_tangent = MatX::Zero(9, m_);
-  MatX dx = point_.dx;
-  for (Eigen::Index j = 0; j < m_; ++j) {
-    const double h = direction_step(point_.t, point_.x, point_.dt, point_.dx, instants_, j);
-    if (h == 0.0) continue;
-    VecX moved[2];
-    Mat3 moved_attitude[2];
-    for (int s = 0; s < 2; ++s) {
-      const double hs = s == 0 ? h : -h;
-      moved[s] = point_.x + hs * point_.dx.col(j);
-      const DiscreteState moved_ds = instants_.moved(ds_, j, hs);
-      if (after_a_phase) {
-        system_.use_discrete(moved_ds);
-        system_.evaluate(point_.t + hs * point_.dt[j], moved[s]);
-      }
-      moved_attitude[s] = motion.phase_start_attitude(model_, k, moved[s], system_.workspace());
+  const Eigen::Index n = point_.x.size();
+  // The attitude and the state the start leaves (6-DOF renormalises the quaternion), as a
+  // function of the old phase's end: for 3-DOF the last command, so the old phase is
+  // evaluated there.
+  auto start = [&](double t, const VecX& x, const DiscreteState& ds) {
+    VecX xx = x;
+    if (after_a_phase) {
+      system_.use_discrete(ds);
+      system_.evaluate(t, xx);
     }
-    if (after_a_phase) system_.use_discrete(ds_);
-    attitude_tangent.col(j) = mat_to_flat(moved_attitude[0] - moved_attitude[1]) / (2.0 * h);
-    for (Eigen::Index i = 0; i < x.size(); ++i) {
-      // A component the start changes (the renormalised quaternion) takes its difference.
-      if (moved[0][i] != point_.x[i] + h * point_.dx(i, j) ||
-          moved[1][i] != point_.x[i] - h * point_.dx(i, j)) {
-        dx(i, j) = (moved[0][i] - moved[1][i]) / (2.0 * h);
-      }
-    }
+    const Mat3 a = motion.phase_start_attitude(model_, k, xx, system_.workspace());
+    VecX out(9 + n);
+    out << mat_to_flat(a), xx;
+    return out;
+  };
+  const VecX nominal = start(point_.t, point_.x, ds_);
+  const MatX d = chain_rule(start, point_, 9 + n);
+  attitude_tangent = d.topRows(9);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    // A component the start changes (the renormalised quaternion) takes the chain rule's row.
+    if (nominal[9 + i] != point_.x[i]) point_.dx.row(i) = d.row(9 + i);
   }
   // The parameters' own part: the two missions at the nominal end (the old phase's commands).
   for (std::size_t j = 0; j < perturbed_.size(); ++j) {
@@ -171,9 +207,10 @@ Mat3 SensitivityFlight::start_attitude(std::size_t k, MatX& attitude_tangent) {
     attitude_tangent.col(static_cast<Eigen::Index>(j)) +=
         mat_to_flat(a[0] - a[1]) / (2.0 * q.p->step);
   }
-  point_.x = x;
-  point_.dx = dx;
-  return attitude;
+  // The nominal evaluation last: for 3-DOF the attitude above is read from the workspace.
+  if (after_a_phase) system_.evaluate(point_.t, point_.x);
+  point_.x = nominal.tail(n);
+  return flat_to_mat(nominal.head(9));
 }
 
 void SensitivityFlight::activate(std::size_t k) {
@@ -333,9 +370,12 @@ bool SensitivityFlight::fly_to_next_event(const PhaseConfig& phase, SensitivityR
     o.dt_end = scheduled_tangent(phase, stop_index, perturbed_events);
   }
   o.event_time_tol_s = sim.event_time_tol_s;
-  o.output_interval_s = on_sample_ ? sim.output_interval_s : 0.0;
+  const bool sampled = options_.grid_samples && !options_.columns.empty();
+  o.output_interval_s = sampled ? sim.output_interval_s : 0.0;
   o.output_origin_s = 0.0;
-  o.observer = on_sample_;
+  if (sampled) {
+    o.observer = [this](const ode::TangentPoint& p) { samples_->push_back(column_tangents(p)); };
+  }
   o.observe_end = false;
   o.max_steps = sim.max_steps_per_phase;
   const ode::SensitivityResult r = ode::integrate_rk4_sensitivities(tangent, point_, events, o);
@@ -369,14 +409,47 @@ bool SensitivityFlight::fly_to_next_event(const PhaseConfig& phase, SensitivityR
     }
     if (tag.ends_phase) {
       out.phase_ends.push_back({phase_, phase.name, tag.name, point_});
+      if (!options_.columns.empty()) out.phase_end_columns.push_back(column_tangents(point_));
       return false;
     }
   }
   return true;
 }
 
+ColumnTangents SensitivityFlight::column_tangents(const ode::TangentPoint& point) {
+  const std::vector<std::size_t>& columns = options_.columns;
+  const Eigen::Index rows = static_cast<Eigen::Index>(columns.size());
+  auto pick = [&](const std::vector<double>& row) {
+    VecX out(rows);
+    for (Eigen::Index k = 0; k < rows; ++k) out[k] = row.at(columns[static_cast<std::size_t>(k)]);
+    return out;
+  };
+  auto sample = [&](double t, const VecX& x, const DiscreteState& ds) {
+    system_.use_discrete(ds);
+    return pick(sample_trajectory(system_, ds, t, x));
+  };
+  ColumnTangents ct;
+  ct.t_s = point.t;
+  ct.phase = phase_;
+  ct.d = chain_rule(sample, point, rows);
+  for (std::size_t j = 0; j < perturbed_.size(); ++j) {
+    Perturbed& q = perturbed_[j];
+    if (!q.active) continue;
+    const VecX diff = (pick(sample_trajectory(*q.system[0], ds_, point.t, point.x)) -
+                       pick(sample_trajectory(*q.system[1], ds_, point.t, point.x))) /
+                      (2.0 * q.p->step);
+    for (Eigen::Index k = 0; k < rows; ++k) {
+      if (std::isfinite(diff[k])) ct.d(k, static_cast<Eigen::Index>(j)) += diff[k];
+    }
+  }
+  const VecX values = pick(sample_trajectory(system_, ds_, point.t, point.x));
+  ct.values.assign(values.data(), values.data() + values.size());
+  return ct;
+}
+
 SensitivityRunResult SensitivityFlight::run() {
   SensitivityRunResult out;
+  samples_ = &out.samples;
   const std::size_t phases = model_.mission().phases.size();
   for (std::size_t k = 0; k < phases; ++k) {
     start_phase(k);
@@ -400,10 +473,10 @@ SensitivityRunResult SensitivityFlight::run() {
 
 }  // namespace
 
-SensitivityRunResult fly_sensitivities(
-    const FlightModel& model, std::span<const ParameterModels> parameters,
-    const std::function<void(const ode::TangentPoint&)>& on_sample) {
-  SensitivityFlight flight(model, parameters, on_sample);
+SensitivityRunResult fly_sensitivities(const FlightModel& model,
+                                       std::span<const ParameterModels> parameters,
+                                       const SensitivityRunOptions& options) {
+  SensitivityFlight flight(model, parameters, options);
   return flight.run();
 }
 

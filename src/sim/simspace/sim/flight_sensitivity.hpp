@@ -52,21 +52,42 @@ struct PhaseEndTangent {
   ode::TangentPoint end;
 };
 
+/// Trajectory columns (sim::column_index: orbital elements, altitude, speed, mass, q...) at
+/// one instant of a sensitivity run with their derivatives: the chain rule through the
+/// instant's tangents (a directional central difference of the sample along each direction,
+/// the instants moved with it) plus each parameter's own effect (its two missions' samples at
+/// the nominal point). A column undefined there (NaN) has a zero derivative.
+struct ColumnTangents {
+  double t_s = 0.0;
+  std::size_t phase = 0;
+  std::vector<double> values;  ///< one per requested column [SI]
+  MatX d;                      ///< d(values)/dp: columns x m
+};
+
+/// What a sensitivity run reports besides the states.
+struct SensitivityRunOptions {
+  std::vector<std::size_t> columns;  ///< columns whose derivatives are wanted
+  /// Also at every time of the output grid (simulation.output_interval): the samples of a
+  /// path constraint, whose largest value's derivative is that sample's.
+  bool grid_samples = false;
+};
+
 struct SensitivityRunResult {
   StopReason reason = StopReason::completed;
   std::string message;
   std::vector<PhaseEndTangent> phase_ends;  ///< one per phase flown
+  std::vector<ColumnTangents> phase_end_columns;  ///< one per phase end, if columns asked
+  std::vector<ColumnTangents> samples;            ///< at the grid times, if asked
   ode::TangentPoint final;                  ///< the last phase's end
   long steps = 0;                           ///< rk4 steps
   long tangent_evaluations = 0;             ///< of the right-hand side with its tangents
 };
 
-/// Flies `model` with the tangents of the m = parameters.size() parameters. `on_sample`, if
-/// set, is called at the output grid's times (simulation.output_interval) with the dense
-/// output and its tangent there (a path constraint's samples). InputError for a mission this
-/// does not carry derivatives through (above) or a parameter without its two missions.
-SensitivityRunResult fly_sensitivities(
-    const FlightModel& model, std::span<const ParameterModels> parameters,
-    const std::function<void(const ode::TangentPoint&)>& on_sample = {});
+/// Flies `model` with the tangents of the m = parameters.size() parameters, and the columns'
+/// derivatives `options` asks for. InputError for a mission this does not carry derivatives
+/// through (above) or a parameter without its two missions.
+SensitivityRunResult fly_sensitivities(const FlightModel& model,
+                                       std::span<const ParameterModels> parameters,
+                                       const SensitivityRunOptions& options = {});
 
 }  // namespace simspace::sim
