@@ -373,3 +373,63 @@ TEST(MethodOfMultipliers, ALeastSquaresStartAtTheOptimumHasItsMultipliers) {
 
 }  // namespace
 }  // namespace simspace::nlp
+
+namespace simspace::nlp {
+namespace {
+
+/// HS71 with its derivatives by hand, and counters of how often each function is called.
+struct Hs71WithDerivatives {
+  NlpProblem problem = hs71_problem();
+  std::shared_ptr<int> objective_calls = std::make_shared<int>(0);
+  std::shared_ptr<int> derivative_calls = std::make_shared<int>(0);
+
+  Hs71WithDerivatives() {
+    const NlpProblem plain = problem;
+    problem.objective = [f = plain.objective, n = objective_calls](const VecX& x) {
+      ++*n;
+      return f(x);
+    };
+    problem.objective_gradient = [n = derivative_calls](const VecX& x) {
+      ++*n;
+      return v({x[3] * (2.0 * x[0] + x[1] + x[2]), x[0] * x[3], x[0] * x[3] + 1.0,
+                x[0] * (x[0] + x[1] + x[2])});
+    };
+    problem.equality_jacobian = [](const VecX& x) {
+      return Eigen::MatrixXd(2.0 * x.transpose());
+    };
+    problem.inequality_jacobian = [](const VecX& x) {
+      Eigen::MatrixXd j(1, 4);
+      j << x[1] * x[2] * x[3], x[0] * x[2] * x[3], x[0] * x[1] * x[3], x[0] * x[1] * x[2];
+      return j;
+    };
+  }
+};
+
+TEST(ExactDerivatives, BothSolversUseThemAndReachTheOptimumWithFewerEvaluations) {
+  const HsCase c = hs71();
+  for (const bool slsqp : {true, false}) {
+    Hs71WithDerivatives exact;
+    Hs71WithDerivatives differenced;
+    differenced.problem.objective_gradient = {};
+    differenced.problem.equality_jacobian = {};
+    differenced.problem.inequality_jacobian = {};
+    auto solve = [&](const NlpProblem& p) {
+      return slsqp ? solve_with_nlopt(p, c.x0, "LD_SLSQP")
+                   : solve_method_of_multipliers(p, c.x0, BfgsMinimiser{});
+    };
+    const NlpResult with = solve(exact.problem);
+    const NlpResult without = solve(differenced.problem);
+    const char* name = slsqp ? "SLSQP" : "multipliers";
+    EXPECT_TRUE(with.converged) << name << ": " << with.message;
+    for (Eigen::Index i = 0; i < 4; ++i) EXPECT_NEAR(with.x[i], c.x_star[i], k_x_tol) << name;
+    EXPECT_GT(*exact.derivative_calls, 0) << name;
+    EXPECT_EQ(*differenced.derivative_calls, 0) << name;
+    // No difference points: the objective is called only at the solver's own points.
+    EXPECT_LT(*exact.objective_calls, *differenced.objective_calls) << name;
+    std::printf("%s on HS71: %d objective calls with derivatives, %d with differences\n", name,
+                *exact.objective_calls, *differenced.objective_calls);
+  }
+}
+
+}  // namespace
+}  // namespace simspace::nlp

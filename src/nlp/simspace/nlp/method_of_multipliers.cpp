@@ -74,16 +74,21 @@ struct Linearisation {
 void linearise(const NlpProblem& problem, const VecX& x, const VecX& lower, const VecX& upper,
                const DifferenceScheme& scheme, Linearisation& lin) {
   lin.x = x;
-  finite_difference_gradient(problem.objective, x, problem.objective(x), lower, upper, lin.grad_i,
-                             scheme);
+  if (problem.objective_gradient) {
+    lin.grad_i = problem.objective_gradient(x);
+  } else {
+    finite_difference_gradient(problem.objective, x, problem.objective(x), lower, upper,
+                               lin.grad_i, scheme);
+  }
   lin.h = evaluate_equalities(problem, x);
   lin.g = evaluate_inequalities(problem, x);
-  lin.jac_h = problem.equalities
-                  ? finite_difference_jacobian(problem.equalities, x, lin.h, lower, upper, scheme)
-                  : Eigen::MatrixXd(0, x.size());
-  lin.jac_g = problem.inequalities
-                  ? finite_difference_jacobian(problem.inequalities, x, lin.g, lower, upper, scheme)
-                  : Eigen::MatrixXd(0, x.size());
+  auto jacobian = [&](const VectorFunction& c, const JacobianFunction& exact, const VecX& c_x) {
+    if (!c) return Eigen::MatrixXd(0, x.size());
+    if (exact) return exact(x);
+    return finite_difference_jacobian(c, x, c_x, lower, upper, scheme);
+  };
+  lin.jac_h = jacobian(problem.equalities, problem.equality_jacobian, lin.h);
+  lin.jac_g = jacobian(problem.inequalities, problem.inequality_jacobian, lin.g);
 }
 
 /// grad J by the chain rule: grad I + jac_h^T (lambda + 2 K h) + jac_g^T phi'(g).

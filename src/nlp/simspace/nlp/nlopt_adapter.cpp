@@ -44,6 +44,7 @@ struct CallbackError {
 /// What the objective callback needs; lives on the caller's stack during optimize().
 struct ObjectiveData {
   const ScalarFunction* f;
+  const ObjectiveGradient* gradient;  ///< exact gradient (null or empty: differences)
   const VecX* lower;
   const VecX* upper;
   int evaluations = 0;
@@ -57,9 +58,13 @@ double objective_value(unsigned n, const double* x, double* grad, ObjectiveData*
   d->x = Eigen::Map<const VecX>(x, n);
   const double fx = (*d->f)(d->x);
   ++d->evaluations;
-  if (grad != nullptr) {
+  if (grad != nullptr && d->gradient != nullptr && *d->gradient) {
+    d->grad = (*d->gradient)(d->x);
+  } else if (grad != nullptr) {
     finite_difference_gradient(*d->f, d->x, fx, *d->lower, *d->upper, d->grad, d->scheme);
     d->evaluations += static_cast<int>(d->scheme.forward ? n : 2 * n);
+  }
+  if (grad != nullptr) {
     Eigen::Map<VecX>(grad, n) = d->grad;
     if (d->on_gradient != nullptr && *d->on_gradient) {
       (*d->on_gradient)(d->x);
@@ -76,6 +81,7 @@ double objective_callback(unsigned n, const double* x, double* grad, void* data)
 /// A vector constraint c(x) (scaled by `sign`) for NLopt's mconstraint interface.
 struct ConstraintData {
   const VectorFunction* c;
+  const JacobianFunction* jacobian;  ///< exact Jacobian, or empty
   double sign;
   const VecX* lower = nullptr;
   const VecX* upper = nullptr;
@@ -91,7 +97,9 @@ void constraint_value(unsigned m, double* result, unsigned n, const double* x, d
   if (grad != nullptr) {
     // NLopt wants grad[i * n + j] = d c_i / d x_j: row-major m x n.
     const Eigen::MatrixXd jac =
-        d->sign * finite_difference_jacobian(*d->c, xv, cx, *d->lower, *d->upper, d->scheme);
+        d->sign * (*d->jacobian ? (*d->jacobian)(xv)
+                                : finite_difference_jacobian(*d->c, xv, cx, *d->lower, *d->upper,
+                                                             d->scheme));
     Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(grad, m, n) =
         jac;
   }
@@ -148,8 +156,8 @@ UnconstrainedResult NloptMinimiser::do_minimise(const ScalarFunction& f, const V
   const auto n = static_cast<unsigned>(x0.size());
   nlopt::opt o(algorithm_by_name(algorithm_, "nlp.minimiser"), n);
   CallbackError errors;
-  ObjectiveData data{&f, &lower, &upper, 0, VecX(n), VecX(n), options().differences, nullptr,
-                     &errors};
+  ObjectiveData data{&f, nullptr, &lower, &upper, 0, VecX(n), VecX(n), options().differences,
+                     nullptr, &errors};
   o.set_min_objective(objective_callback, &data);
   o.set_lower_bounds(to_std(lower));
   o.set_upper_bounds(to_std(upper));
@@ -183,13 +191,15 @@ NlpResult solve_with_nlopt(const NlpProblem& problem, const VecX& x0, const std:
   const auto n = static_cast<unsigned>(problem.n);
   nlopt::opt o(algorithm_by_name(algorithm, "nlp.algorithm"), n);
   CallbackError errors;
-  ObjectiveData data{&problem.objective, &lower, &upper, 0, VecX(n), VecX(n), differences,
-                     &on_gradient, &errors};
+  ObjectiveData data{&problem.objective, &problem.objective_gradient, &lower, &upper, 0,
+                     VecX(n), VecX(n), differences, &on_gradient, &errors};
   o.set_min_objective(objective_callback, &data);
   o.set_lower_bounds(to_std(lower));
   o.set_upper_bounds(to_std(upper));
-  ConstraintData eq{&problem.equalities, 1.0, &lower, &upper, differences, &errors};
-  ConstraintData ineq{&problem.inequalities, -1.0, &lower, &upper, differences, &errors};
+  ConstraintData eq{&problem.equalities, &problem.equality_jacobian, 1.0, &lower, &upper,
+                    differences, &errors};
+  ConstraintData ineq{&problem.inequalities, &problem.inequality_jacobian, -1.0, &lower, &upper,
+                      differences, &errors};
   const Eigen::Index n_h = evaluate_equalities(problem, start).size();
   const Eigen::Index n_g = evaluate_inequalities(problem, start).size();
   if (n_h > 0) {

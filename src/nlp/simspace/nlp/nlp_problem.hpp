@@ -14,6 +14,10 @@ namespace simspace::nlp {
 using ScalarFunction = std::function<double(const VecX&)>;
 /// A vector function of the decision vector (the constraints h(x) or g(x)).
 using VectorFunction = std::function<VecX(const VecX&)>;
+/// The gradient of a scalar function at x (n components).
+using ObjectiveGradient = std::function<VecX(const VecX&)>;
+/// The Jacobian of a vector function at x (rows: its components, columns: x).
+using JacobianFunction = std::function<Eigen::MatrixXd(const VecX&)>;
 
 /// Eq. 57. The decision vector x (eq. 58: control parameters a_k, design variables d_k) has
 /// n components, in whatever units the caller chose; the solvers work better when they are
@@ -26,6 +30,12 @@ struct NlpProblem {
   VectorFunction inequalities;  ///< g(x), each component kept >= 0; may be empty
   VecX lower;                   ///< lower bounds, size n (or empty: all -infinity)
   VecX upper;                   ///< upper bounds, size n (or empty: all +infinity)
+  /// Derivatives, when the caller has them (a flight's sensitivities): the solvers then ask
+  /// for these instead of differencing the functions. Each may be empty (differences for
+  /// that function); a Jacobian is asked for only with its function.
+  ObjectiveGradient objective_gradient;
+  JacobianFunction equality_jacobian;
+  JacobianFunction inequality_jacobian;
 };
 
 /// One outer iteration of the method of multipliers, after its multiplier update.
