@@ -87,6 +87,9 @@ void print_mission_result(const trajopt::MissionNlpResult& r, const nlohmann::js
   }
   fmt::print("{} runs ({} resumed from a phase checkpoint), {:.2f} s wall time\n", r.simulations,
              r.resumed_simulations, r.wall_time_s);
+  if (r.sensitivity_runs > 0) {
+    fmt::print("derivatives: {} sensitivity runs (one per gradient)\n", r.sensitivity_runs);
+  }
   fmt::print("outputs: {}\n", (dir / "mission.yaml").string());
   for (const char* file : {"history.csv", "summary.json", "trajectory.csv"}) {
     fmt::print("         {}\n", (dir / file).string());

@@ -18,10 +18,13 @@
 #include "simspace/io/range_safety_loader.hpp"
 #include "simspace/io/range_safety_values.hpp"
 #include "simspace/io/run_outputs.hpp"
+#include "simspace/io/sensitivity_missions.hpp"
 #include "simspace/nlp/path_constraint.hpp"
 #include "simspace/sim/flight_model.hpp"
+#include "simspace/sim/flight_sensitivity.hpp"
 #include "simspace/sim/run.hpp"
 #include "simspace/sim/trajectory.hpp"
+#include "simspace/trajopt/mission_derivatives.hpp"
 
 namespace simspace::io {
 namespace fs = std::filesystem;
@@ -517,6 +520,9 @@ void read_solver(const ConfigNode* node, trajopt::MissionNlpOptions& o) {
     o.inner.differences.forward = d->as_one_of({"central", "forward"}) == "forward";
   }
   read_difference_step(node->find("difference_step"), o);
+  if (const ConfigNode* d = node->find("derivatives")) {
+    o.sensitivities = d->as_one_of({"finite_differences", "sensitivities"}) == "sensitivities";
+  }
   o.threads = node->get_or("threads", o.threads);
   if (o.threads < 0) {
     throw InputError(node->at("threads").where(), "expected a thread count >= 0 (0: all)");
@@ -618,6 +624,48 @@ std::vector<std::string> derived_names(const MissionProblem& p) {
   if (p.nlp.objective.design_variable < 0) add(p.nlp.objective.value);
   for (const trajopt::TerminalConstraint& c : p.nlp.terminal) add(c.value);
   return names;
+}
+
+/// The one phase each design variable changes alone (all its keys below phases[i]): i, or -1
+/// (sim::ParameterModels::only_phase).
+std::vector<long> only_phases(const MissionProblem& p) {
+  std::vector<long> out;
+  std::size_t key = 0;
+  for (const MissionKeyVariable& v : p.keys) {
+    long phase = -2;  // none yet
+    for (std::size_t k = 0; k < v.keys.size(); ++k, ++key) {
+      const long of = p.parameters->phase_of(key);
+      phase = phase == -2 || phase == of ? of : -1;
+    }
+    out.push_back(phase < 0 ? -1 : phase);
+  }
+  return out;
+}
+
+/// The sensitivity runs of a problem (solver.derivatives: sensitivities) through handles of
+/// their own: the design values' missions moved by 1e-5 of each variable's scale.
+void add_sensitivities(MissionProblem& p, const ConfigNode& solver) {
+  const ConfigNode& key = solver.at("derivatives");
+  std::vector<double> steps;
+  for (const trajopt::DesignVariable& v : p.nlp.variables) {
+    steps.push_back(1e-5 * (v.scale > 0.0 ? v.scale : trajopt::default_scale(v)));
+  }
+  try {
+    (void)trajopt::sensitivity_request(p.nlp);
+    sim::check_sensitivity_support(sim::FlightModel(p.parameters->mission()));
+  } catch (const InputError& e) {
+    throw InputError(key.where(), e.what());
+  }
+  auto handles = std::make_shared<MissionParameters>(p.mission_tree, key_paths(p.keys),
+                                                     p.problem_file.string(), p.shared);
+  p.nlp.fly_sensitivities = [handles, keys = p.keys, phases = only_phases(p), steps](
+                                const std::vector<double>& values,
+                                const sim::SensitivityRunOptions& request) {
+    const SensitivityMissions m = sensitivity_missions(
+        [&](const std::vector<double>& v) { return handles->apply(mission_key_values(keys, v)); },
+        values, steps, phases);
+    return sim::fly_sensitivities(*m.nominal, m.parameters, request);
+  };
 }
 
 /// The problem's runs: each flies the mission with the design values applied, then computes
@@ -783,6 +831,7 @@ std::shared_ptr<MissionProblem> load_mission_problem(const ConfigNode& root,
                                                             p->problem_file.string(), p->shared),
                         p->keys, run_options, *p);
   };
+  if (p->options.sensitivities) add_sensitivities(*p, root.at("solver"));
   trajopt::validate(p->nlp);
   return p;
 }
@@ -908,6 +957,8 @@ nlohmann::json write_mission_optimisation(const MissionProblem& p,
   j["design_variables"] = vars;
   j["step_study_runs"] = r.step_study_simulations;
   j["resumed_runs"] = r.resumed_simulations;
+  j["derivatives"] = p.options.sensitivities ? "sensitivities" : "finite_differences";
+  j["sensitivity_runs"] = r.sensitivity_runs;
   const trajopt::MissionObjective& o = p.nlp.objective;
   j["objective"] = {
       {"sense", o.maximise ? "maximise" : "minimise"},

@@ -3,6 +3,7 @@
 /// through parameter handles: the nominal mission at a design point and, per design key, the
 /// mission with that key moved by +step and by -step.
 
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -27,5 +28,13 @@ struct SensitivityMissions {
 SensitivityMissions sensitivity_missions(MissionParameters& handles,
                                          std::span<const double> values_si,
                                          std::span<const double> steps_si);
+
+/// The same for design values that `build` turns into a mission (a variable may drive several
+/// keys); only_phase[i] >= 0 when variable i changes that phase alone, -1 otherwise.
+SensitivityMissions sensitivity_missions(
+    const std::function<std::shared_ptr<const sim::MissionConfig>(const std::vector<double>&)>&
+        build,
+    std::span<const double> values_si, std::span<const double> steps_si,
+    std::span<const long> only_phase);
 
 }  // namespace simspace::io

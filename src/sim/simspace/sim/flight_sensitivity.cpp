@@ -44,6 +44,27 @@ struct Perturbed {
   bool active = false;  // in the current phase
 };
 
+/// InputError unless phase k is one whose derivatives a sensitivity run carries.
+void check_phase_support(const PhaseConfig& phase, std::size_t k) {
+  const std::string key = fmt::format("phases[{}]", k);
+  if (phase.integrator.method != "rk4") {
+    throw InputError(key + ".integrator", fmt::format("sensitivities are carried through rk4 "
+                                                      "phases only; this one is '{}'",
+                                                      phase.integrator.method));
+  }
+  if (phase.explicit_guidance) {
+    throw InputError(key + ".guidance", "sensitivities are not carried through explicit "
+                                        "guidance yet; use finite differences");
+  }
+  if (!phase.events.empty()) {
+    throw InputError(key + ".events", "sensitivities are not carried through in-phase events "
+                                      "yet; use finite differences");
+  }
+  if (phase.end.empty()) {
+    throw InputError(key + ".end", "sensitivities need every phase to end on a condition");
+  }
+}
+
 class SensitivityFlight {
  public:
   SensitivityFlight(const FlightModel& model, std::span<const ParameterModels> parameters,
@@ -62,7 +83,13 @@ class SensitivityFlight {
   RowVecX scheduled_tangent(const PhaseConfig& phase, std::size_t index,
                             const std::vector<PhaseEvents>& perturbed_events);
   void shut_down_empty_tanks();
-  ColumnTangents column_tangents(const ode::TangentPoint& point);
+  ColumnTangents column_tangents(const ode::TangentPoint& point,
+                                 const std::vector<std::size_t>& columns);
+  /// column_tangents of the sample columns (SensitivityRunOptions::sample_columns).
+  ColumnTangents sample_tangents(const ode::TangentPoint& point) {
+    return column_tangents(point, options_.sample_columns.empty() ? options_.columns
+                                                                  : options_.sample_columns);
+  }
   /// d f / dp at point p (rows x m) of f(t, x, ds), a function of the current phase: its
   /// Jacobian in each state component and in t by central differences (each moved by k_rel
   /// of its own magnitude, so that a position of 6.4e6 m and a rate are both differenced
@@ -116,23 +143,7 @@ SensitivityFlight::SensitivityFlight(const FlightModel& model,
 }
 
 void SensitivityFlight::check_phase(const PhaseConfig& phase, std::size_t k) const {
-  const std::string key = fmt::format("phases[{}]", k);
-  if (phase.integrator.method != "rk4") {
-    throw InputError(key + ".integrator", fmt::format("sensitivities are carried through rk4 "
-                                                      "phases only; this one is '{}'",
-                                                      phase.integrator.method));
-  }
-  if (phase.explicit_guidance) {
-    throw InputError(key + ".guidance", "sensitivities are not carried through explicit "
-                                        "guidance yet; use finite differences");
-  }
-  if (!phase.events.empty()) {
-    throw InputError(key + ".events", "sensitivities are not carried through in-phase events "
-                                      "yet; use finite differences");
-  }
-  if (phase.end.empty()) {
-    throw InputError(key + ".end", "sensitivities need every phase to end on a condition");
-  }
+  check_phase_support(phase, k);
 }
 
 template <typename F>
@@ -374,7 +385,7 @@ bool SensitivityFlight::fly_to_next_event(const PhaseConfig& phase, SensitivityR
   o.output_interval_s = sampled ? sim.output_interval_s : 0.0;
   o.output_origin_s = 0.0;
   if (sampled) {
-    o.observer = [this](const ode::TangentPoint& p) { samples_->push_back(column_tangents(p)); };
+    o.observer = [this](const ode::TangentPoint& p) { samples_->push_back(sample_tangents(p)); };
   }
   o.observe_end = false;
   o.max_steps = sim.max_steps_per_phase;
@@ -400,6 +411,10 @@ bool SensitivityFlight::fly_to_next_event(const PhaseConfig& phase, SensitivityR
   for (const EventTag& tag : happened) {
     if (tag.motor >= 0) ds_.shut_down(static_cast<std::size_t>(tag.motor));
   }
+  // The row the run records at the event, among the path samples (after its shut-downs).
+  if (options_.grid_samples && !options_.columns.empty()) {
+    samples_->push_back(sample_tangents(point_));
+  }
   for (const EventTag& tag : happened) {
     if (tag.kind == EventKind::ground_impact) {
       out.reason = StopReason::ground_impact;
@@ -409,15 +424,17 @@ bool SensitivityFlight::fly_to_next_event(const PhaseConfig& phase, SensitivityR
     }
     if (tag.ends_phase) {
       out.phase_ends.push_back({phase_, phase.name, tag.name, point_});
-      if (!options_.columns.empty()) out.phase_end_columns.push_back(column_tangents(point_));
+      if (!options_.columns.empty()) {
+        out.phase_end_columns.push_back(column_tangents(point_, options_.columns));
+      }
       return false;
     }
   }
   return true;
 }
 
-ColumnTangents SensitivityFlight::column_tangents(const ode::TangentPoint& point) {
-  const std::vector<std::size_t>& columns = options_.columns;
+ColumnTangents SensitivityFlight::column_tangents(const ode::TangentPoint& point,
+                                                  const std::vector<std::size_t>& columns) {
   const Eigen::Index rows = static_cast<Eigen::Index>(columns.size());
   auto pick = [&](const std::vector<double>& row) {
     VecX out(rows);
@@ -426,23 +443,24 @@ ColumnTangents SensitivityFlight::column_tangents(const ode::TangentPoint& point
   };
   auto sample = [&](double t, const VecX& x, const DiscreteState& ds) {
     system_.use_discrete(ds);
-    return pick(sample_trajectory(system_, ds, t, x));
+    return pick(sample_columns(system_, ds, t, x, columns));
   };
   ColumnTangents ct;
   ct.t_s = point.t;
+  ct.dt = point.dt;
   ct.phase = phase_;
   ct.d = chain_rule(sample, point, rows);
   for (std::size_t j = 0; j < perturbed_.size(); ++j) {
     Perturbed& q = perturbed_[j];
     if (!q.active) continue;
-    const VecX diff = (pick(sample_trajectory(*q.system[0], ds_, point.t, point.x)) -
-                       pick(sample_trajectory(*q.system[1], ds_, point.t, point.x))) /
+    const VecX diff = (pick(sample_columns(*q.system[0], ds_, point.t, point.x, columns)) -
+                       pick(sample_columns(*q.system[1], ds_, point.t, point.x, columns))) /
                       (2.0 * q.p->step);
     for (Eigen::Index k = 0; k < rows; ++k) {
       if (std::isfinite(diff[k])) ct.d(k, static_cast<Eigen::Index>(j)) += diff[k];
     }
   }
-  const VecX values = pick(sample_trajectory(system_, ds_, point.t, point.x));
+  const VecX values = pick(sample_columns(system_, ds_, point.t, point.x, columns));
   ct.values.assign(values.data(), values.data() + values.size());
   return ct;
 }
@@ -453,6 +471,9 @@ SensitivityRunResult SensitivityFlight::run() {
   const std::size_t phases = model_.mission().phases.size();
   for (std::size_t k = 0; k < phases; ++k) {
     start_phase(k);
+    if (k == 0 && options_.grid_samples && !options_.columns.empty()) {
+      out.samples.push_back(sample_tangents(point_));  // the run's first row
+    }
     const PhaseConfig& phase = model_.mission().phases[k];
     const std::size_t ends_before = out.phase_ends.size();
     while (fly_to_next_event(phase, out)) {
@@ -472,6 +493,11 @@ SensitivityRunResult SensitivityFlight::run() {
 }
 
 }  // namespace
+
+void check_sensitivity_support(const FlightModel& model) {
+  const std::vector<PhaseConfig>& phases = model.mission().phases;
+  for (std::size_t k = 0; k < phases.size(); ++k) check_phase_support(phases[k], k);
+}
 
 SensitivityRunResult fly_sensitivities(const FlightModel& model,
                                        std::span<const ParameterModels> parameters,

@@ -59,6 +59,7 @@ struct PhaseEndTangent {
 /// the nominal point). A column undefined there (NaN) has a zero derivative.
 struct ColumnTangents {
   double t_s = 0.0;
+  RowVecX dt;  ///< d(t_s)/dp: zero at a grid time, an event's at an event
   std::size_t phase = 0;
   std::vector<double> values;  ///< one per requested column [SI]
   MatX d;                      ///< d(values)/dp: columns x m
@@ -66,9 +67,12 @@ struct ColumnTangents {
 
 /// What a sensitivity run reports besides the states.
 struct SensitivityRunOptions {
-  std::vector<std::size_t> columns;  ///< columns whose derivatives are wanted
-  /// Also at every time of the output grid (simulation.output_interval): the samples of a
-  /// path constraint, whose largest value's derivative is that sample's.
+  std::vector<std::size_t> columns;  ///< columns whose derivatives are wanted at phase ends
+  /// Columns at the samples (grid_samples); empty: `columns`.
+  std::vector<std::size_t> sample_columns;
+  /// Also at the run's rows (SensitivityRunResult::samples): the start, every time of the
+  /// output grid (simulation.output_interval) and every event: the samples of a path
+  /// constraint, whose largest value's derivative is that sample's.
   bool grid_samples = false;
 };
 
@@ -77,11 +81,17 @@ struct SensitivityRunResult {
   std::string message;
   std::vector<PhaseEndTangent> phase_ends;  ///< one per phase flown
   std::vector<ColumnTangents> phase_end_columns;  ///< one per phase end, if columns asked
-  std::vector<ColumnTangents> samples;            ///< at the grid times, if asked
+  /// At the run's rows, in time order, if asked: the start, the grid times, every event (an
+  /// event that ends a phase also in phase_end_columns).
+  std::vector<ColumnTangents> samples;
   ode::TangentPoint final;                  ///< the last phase's end
   long steps = 0;                           ///< rk4 steps
   long tangent_evaluations = 0;             ///< of the right-hand side with its tangents
 };
+
+/// InputError (key phases[k]....) when a phase of `model` is one a sensitivity run does not
+/// carry derivatives through (above).
+void check_sensitivity_support(const FlightModel& model);
 
 /// Flies `model` with the tangents of the m = parameters.size() parameters, and the columns'
 /// derivatives `options` asks for. InputError for a mission this does not carry derivatives

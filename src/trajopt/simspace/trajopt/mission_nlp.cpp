@@ -24,6 +24,7 @@
 #include "simspace/nlp/step_study.hpp"
 #include "simspace/nlp/unconstrained.hpp"
 #include "simspace/sim/trajectory.hpp"
+#include "simspace/trajopt/mission_derivatives.hpp"
 
 namespace simspace::trajopt {
 namespace {
@@ -619,6 +620,75 @@ nlp::DifferenceScheme plan_differences(Evaluator& ev, const PointAt& point,
   return scheme;
 }
 
+/// The scaled problem's derivatives at one x (those of scaled_problem's functions).
+struct ScaledDerivatives {
+  VecX x;
+  VecX grad;
+  MatX jac_h, jac_g;
+};
+
+/// The derivatives of scaled_problem from sensitivity runs, the last few points cached (a
+/// solver asks for the gradient and then the Jacobians at the same x).
+class SensitivityDerivatives {
+ public:
+  SensitivityDerivatives(const MissionNlp& problem, const Evaluator& ev, int& runs)
+      : problem_(problem), ev_(ev), request_(sensitivity_request(problem)), runs_(runs) {
+    if (!problem.fly_sensitivities) {
+      throw InputError("solver.derivatives",
+                       "sensitivities asked for, but the problem cannot fly them");
+    }
+  }
+
+  const ScaledDerivatives& at(const VecX& x) {
+    for (const ScaledDerivatives& d : cache_) {
+      if (d.x == x) return d;
+    }
+    const std::vector<double> values = ev_.to_si(x);
+    const sim::SensitivityRunResult run = problem_.fly_sensitivities(values, request_);
+    ++runs_;
+    const MissionDerivatives d = mission_derivatives(problem_, values, run, request_);
+    if (cache_.size() == 4) cache_.erase(cache_.begin());
+    cache_.push_back(scaled(x, d));
+    return cache_.back();
+  }
+
+ private:
+  /// d/dx of the scaled functions: x_i = value_i / scale_i, the objective +-value / scale,
+  /// a terminal constraint (value - target) / scale (negated for at_most), T_s as it is.
+  ScaledDerivatives scaled(const VecX& x, const MissionDerivatives& d) const {
+    const Eigen::Index n = x.size();
+    VecX unscale(n);
+    for (Eigen::Index i = 0; i < n; ++i) unscale[i] = ev_.scales()[static_cast<std::size_t>(i)];
+    ScaledDerivatives s;
+    s.x = x;
+    const MissionObjective& o = problem_.objective;
+    s.grad = (o.maximise ? -1.0 : 1.0) / o.scale * d.d_objective.cwiseProduct(unscale);
+    std::vector<RowVecX> h, g;
+    for (std::size_t k = 0; k < problem_.terminal.size(); ++k) {
+      const TerminalConstraint& c = problem_.terminal[k];
+      const double sign = c.sense == ConstraintSense::at_most ? -1.0 : 1.0;
+      const RowVecX row = sign / c.scale *
+                          d.d_terminal.row(static_cast<Eigen::Index>(k)).cwiseProduct(
+                              unscale.transpose());
+      (c.sense == ConstraintSense::equal ? h : g).push_back(row);
+    }
+    for (Eigen::Index k = 0; k < d.d_path.rows(); ++k) {
+      g.push_back(d.d_path.row(k).cwiseProduct(unscale.transpose()));
+    }
+    s.jac_h = MatX(static_cast<Eigen::Index>(h.size()), n);
+    for (std::size_t k = 0; k < h.size(); ++k) s.jac_h.row(static_cast<Eigen::Index>(k)) = h[k];
+    s.jac_g = MatX(static_cast<Eigen::Index>(g.size()), n);
+    for (std::size_t k = 0; k < g.size(); ++k) s.jac_g.row(static_cast<Eigen::Index>(k)) = g[k];
+    return s;
+  }
+
+  const MissionNlp& problem_;
+  const Evaluator& ev_;
+  sim::SensitivityRunOptions request_;
+  int& runs_;
+  std::vector<ScaledDerivatives> cache_;
+};
+
 /// The result's point, run, convergence and message. `end` is the evaluation at the
 /// solver's end point when the solver converged (null otherwise): it is returned when it lies
 /// within every tolerance, else the best point flown.
@@ -661,8 +731,20 @@ MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOp
     return p;
   };
 
-  const nlp::NlpProblem nlp = scaled_problem(problem, ev, point);
+  nlp::NlpProblem nlp = scaled_problem(problem, ev, point);
   MissionNlpResult r;
+  std::optional<SensitivityDerivatives> derivatives;
+  if (options.sensitivities) {
+    derivatives.emplace(problem, ev, r.sensitivity_runs);
+    // Each is asked for at a point the solver has evaluated: offered to the best point there.
+    nlp.objective_gradient = [&](const VecX& x) { return derivatives->at(x).grad; };
+    if (ev.equalities() > 0) {
+      nlp.equality_jacobian = [&](const VecX& x) { return derivatives->at(x).jac_h; };
+    }
+    if (ev.inequalities() > 0) {
+      nlp.inequality_jacobian = [&](const VecX& x) { return derivatives->at(x).jac_g; };
+    }
+  }
   const auto record = [&](int iteration, const VecX& x, const nlp::OuterIterate* outer) {
     MissionIterate it;
     it.iteration = iteration;
@@ -684,7 +766,8 @@ MissionNlpResult solve_mission_nlp(const MissionNlp& problem, const MissionNlpOp
   record(0, x0, nullptr);
   try {
     MissionNlpOptions planned = options;
-    planned.inner.differences = plan_differences(ev, point, nlp, x0, options, r);
+    if (options.sensitivities) planned.study_difference_steps = false;  // nothing to difference
+    planned.inner.differences = plan_differences(ev, point, nlp, x0, planned, r);
     r.nlp = run_solver(nlp, x0, planned, violation_tolerance(problem, options), record);
   } catch (const RunBudgetExhausted&) {
     r.nlp = budget_exhausted(best.x(), options.max_simulations,

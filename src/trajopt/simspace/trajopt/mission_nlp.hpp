@@ -20,6 +20,7 @@
 #include "simspace/nlp/method_of_multipliers.hpp"
 #include "simspace/nlp/nlp_problem.hpp"
 #include "simspace/nlp/path_constraint.hpp"
+#include "simspace/sim/flight_sensitivity.hpp"
 #include "simspace/sim/run.hpp"
 
 namespace simspace::trajopt {
@@ -132,6 +133,12 @@ struct MissionNlp {
   /// The first phase each variable can change (its key lies below phases[i]): i, or -1 when it
   /// changes the whole run (a vehicle, launch or environment key). Empty: all -1.
   std::vector<int> first_phase;
+  /// Flies `values_si` with the derivatives `request` asks for, from one sensitivity run
+  /// (sim/flight_sensitivity.hpp; io builds it through the problem's parameter handles).
+  /// Empty: the problem's derivatives are differences of runs only.
+  std::function<sim::SensitivityRunResult(const std::vector<double>& values_si,
+                                          const sim::SensitivityRunOptions& request)>
+      fly_sensitivities;
 };
 
 /// How to solve it.
@@ -157,6 +164,10 @@ struct MissionNlpOptions {
   /// Resume runs from a cached run's phase checkpoint where the problem allows it
   /// (MissionNlp::resume); the result does not depend on it.
   bool resume_runs = true;
+  /// The objective's gradient and the constraints' Jacobians from one sensitivity run per
+  /// point (MissionNlp::fly_sensitivities) instead of differences of runs
+  /// (`solver.derivatives: sensitivities`). The values stay those of the plain runs.
+  bool sensitivities = false;
 };
 
 /// One simulated decision vector, as recorded in the history.
@@ -194,6 +205,7 @@ struct MissionNlpResult {
   /// the initial point), and the runs the study used (0 without one).
   std::vector<double> difference_steps_si;
   int step_study_simulations = 0;
+  int sensitivity_runs = 0;  ///< runs flown with their derivatives (sensitivities)
   double wall_time_s = 0.0;
 };
 
