@@ -484,6 +484,7 @@ SensitivityRunResult SensitivityFlight::run() {
       out.message = fmt::format("last phase '{}' ended at t = {:.6f} s", phase.name, point_.t);
     }
   }
+  if (!options_.columns.empty()) out.final_columns = column_tangents(point_, options_.columns);
   system_.set_phase(nullptr, point_.t);
   for (Perturbed& q : perturbed_) {
     for (auto& s : q.system) s->set_phase(nullptr, point_.t);

@@ -81,6 +81,9 @@ struct SensitivityRunResult {
   std::string message;
   std::vector<PhaseEndTangent> phase_ends;  ///< one per phase flown
   std::vector<ColumnTangents> phase_end_columns;  ///< one per phase end, if columns asked
+  /// At the run's last instant (its last phase's end, or where it stopped: a ground impact),
+  /// if columns asked.
+  ColumnTangents final_columns;
   /// At the run's rows, in time order, if asked: the start, the grid times, every event (an
   /// event that ends a phase also in phase_end_columns).
   std::vector<ColumnTangents> samples;

@@ -41,17 +41,16 @@ std::pair<double, VecX> value_of(const RunValue& value, int design_variable,
       if (!run.samples.empty()) at = &run.samples.front();
       break;
     case RunInstant::Kind::end:
-      if (run.reason == sim::StopReason::completed && !run.phase_end_columns.empty()) {
-        at = &run.phase_end_columns.back();
-      }
+      at = &run.final_columns;  // the last row, also of a run that stopped (read_run_value)
       break;
     case RunInstant::Kind::phase_end:
+      at = &run.final_columns;  // a phase that never ended reads the last row
       for (std::size_t i = 0; i < run.phase_ends.size(); ++i) {
         if (run.phase_ends[i].name == value.at.phase) at = &run.phase_end_columns.at(i);
       }
       break;
   }
-  if (at == nullptr) {
+  if (at == nullptr || at->values.empty()) {
     throw NumericalError(fmt::format("the sensitivity run has no derivative of '{}' there ({})",
                                      value.column, run.message));
   }

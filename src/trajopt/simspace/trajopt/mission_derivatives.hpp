@@ -30,8 +30,9 @@ struct MissionDerivatives {
 sim::SensitivityRunOptions sensitivity_request(const MissionNlp& problem);
 
 /// The problem's functions and gradients from `run`, a sensitivity run at `values_si` flown
-/// with `request` (sensitivity_request). A value at the end of a phase that did not end, or
-/// a run that stopped before its end, is a NumericalError.
+/// with `request` (sensitivity_request). As read_run_value reads them, a value at the end of a
+/// run that stopped early (a ground impact) or of a phase that never ended is the last
+/// instant's, with its derivative there.
 MissionDerivatives mission_derivatives(const MissionNlp& problem,
                                        const std::vector<double>& values_si,
                                        const sim::SensitivityRunResult& run,
