@@ -112,8 +112,9 @@ void check_derivatives(const std::string& name) {
                               : d.d_path(k - 1 - static_cast<Eigen::Index>(nt), j);
       // The launch time (the earth's rotation angle at the epoch) leaves the flight the same
       // in the rotating frame: its derivatives of a, e and q are nought in truth, the
-      // cancellation of terms of ~6e6 m per rad; on the path functional (a sum over ~900
-      // samples and their instants) that rounding reaches 2e-3 per rad (3e-5 per degree).
+      // cancellation of terms of ~6e6 m per rad; on the path functional (a sum over a
+      // sample per second of flight and their instants) that rounding reaches 2e-3 per rad
+      // (3e-5 per degree).
       const double allowance = nlp.variables[i].name == "launch_angle" ? k_launch_time_allowance
                                                                        : k_allowance;
       EXPECT_NEAR(sens, fd,
