@@ -87,24 +87,26 @@ std::pair<double, VecX> path_of(const PathConstraint& c, const sim::SensitivityR
   if (xi.empty()) return {0.0, VecX::Zero(n)};
   if (xi.size() == 1) return {xi.front(), d_xi.front()};
   const double value = nlp::path_constraint_functional(t_s, xi, c.constants);
+  // dT/d(entry i of `of`) by a central difference, the entry moved by h.
+  auto partial = [&](std::vector<double>& of, std::size_t i, double h) {
+    const double v = of[i];
+    of[i] = v + h;
+    const double hi = nlp::path_constraint_functional(t_s, xi, c.constants);
+    of[i] = v - h;
+    const double lo = nlp::path_constraint_functional(t_s, xi, c.constants);
+    of[i] = v;
+    return (hi - lo) / (2.0 * h);
+  };
   VecX grad = VecX::Zero(n);
   for (std::size_t i = 0; i < xi.size(); ++i) {
-    const double h = 1e-7 * std::max(1.0, std::abs(xi[i]));
-    std::vector<double> moved = xi;
-    moved[i] = xi[i] + h;
-    const double hi = nlp::path_constraint_functional(t_s, moved, c.constants);
-    moved[i] = xi[i] - h;
-    const double lo = nlp::path_constraint_functional(t_s, moved, c.constants);
-    grad += (hi - lo) / (2.0 * h) * d_xi[i];
-    // An event's sample moves in time with p (the functional's trapezoid sees it).
+    grad += partial(xi, i, 1e-7 * std::max(1.0, std::abs(xi[i]))) * d_xi[i];
+    // An event's sample moves in time with p (the functional's trapezoid sees it); the move
+    // stays within a quarter of the gaps to its neighbours (the times stay increasing).
     if (d_t[i].isZero(0.0)) continue;
-    const double ht = 1e-7 * std::max(1.0, std::abs(t_s[i]));
-    std::vector<double> times = t_s;
-    times[i] = t_s[i] + ht;
-    const double later = nlp::path_constraint_functional(times, xi, c.constants);
-    times[i] = t_s[i] - ht;
-    const double earlier = nlp::path_constraint_functional(times, xi, c.constants);
-    grad += (later - earlier) / (2.0 * ht) * d_t[i];
+    double h = 1e-7 * std::max(1.0, std::abs(t_s[i]));
+    if (i > 0) h = std::min(h, 0.25 * (t_s[i] - t_s[i - 1]));
+    if (i + 1 < t_s.size()) h = std::min(h, 0.25 * (t_s[i + 1] - t_s[i]));
+    grad += partial(t_s, i, h) * d_t[i];
   }
   return {value, grad};
 }
