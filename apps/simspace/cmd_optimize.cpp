@@ -14,6 +14,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "progress_line.hpp"
@@ -34,6 +35,7 @@ struct OptimizeOptions {
   int level = 2;
   std::string out_dir;
   bool quiet = false;
+  std::vector<std::string> overrides;  ///< --set key=value on the problem file
 };
 
 void write_json(const std::filesystem::path& file, const nlohmann::json& j) {
@@ -135,7 +137,7 @@ nlohmann::json solve_mission(const io::MissionProblem& mission, const OptimizeOp
 
 int optimize(const OptimizeOptions& o) {
   const std::filesystem::path problem_file(o.file);
-  const io::ConfigNode root = io::load_config(problem_file);
+  const io::ConfigNode root = io::load_config(problem_file, o.overrides);
   const std::filesystem::path dir =
       o.out_dir.empty() ? std::filesystem::path("out") / problem_file.stem()
                         : std::filesystem::path(o.out_dir);
@@ -213,6 +215,8 @@ void register_optimize_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({1, 2}));
   cmd->add_option("-o,--output", opts->out_dir, "Output folder (default out/<problem>)");
   cmd->add_flag("-q,--quiet", opts->quiet, "Print nothing but errors");
+  cmd->add_option("--set", opts->overrides,
+                  "Override a key of the problem file: --set solver.derivatives=sensitivities");
   cmd->callback([opts, &exit_code] { exit_code = optimize(*opts); });
 }
 

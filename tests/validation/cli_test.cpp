@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -223,6 +224,23 @@ TEST_F(CliTest, OptimizeLevel1StagingWritesTheStagesAndSummary) {
   EXPECT_NE(r.output.find("1946.295"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(dir_ / "out" / "staging.csv"));
   EXPECT_TRUE(fs::exists(dir_ / "out" / "summary.json"));
+}
+
+TEST_F(CliTest, OptimizeSetsAProblemKeyAndSolvesWithSensitivities) {
+  const fs::path problem =
+      source_dir() / "examples" / "optimize" / "flat_earth_linear_tangent.yaml";
+  const Outcome r = run_cli(cat("optimize ", q(problem), " --set solver.derivatives=sensitivities",
+                                " -o ", q(dir_ / "out")));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("sensitivity runs (one per gradient)"), std::string::npos) << r.output;
+  std::ifstream in(dir_ / "out" / "summary.json");
+  const std::string summary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(summary.find("\"derivatives\": \"sensitivities\""), std::string::npos) << summary;
+  // A misspelt mode is refused at its key.
+  const Outcome bad = run_cli(cat("optimize ", q(problem), " --set solver.derivatives=exact",
+                                  " -o ", q(dir_ / "bad")));
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_NE(bad.output.find("derivatives"), std::string::npos) << bad.output;
 }
 
 TEST_F(CliTest, OptimizeRejectsAnUnknownProblemKeyWithExit2) {

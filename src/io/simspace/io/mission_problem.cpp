@@ -654,7 +654,11 @@ void add_sensitivities(MissionProblem& p, const ConfigNode& solver) {
     (void)trajopt::sensitivity_request(p.nlp);
     sim::check_sensitivity_support(sim::FlightModel(p.parameters->mission()));
   } catch (const InputError& e) {
-    throw InputError(key.where(), e.what());
+    // At the file's key; the mission key the refusal names (a phase's) stays in the message.
+    const std::string& inner = e.where().key;
+    throw InputError(key.where(), inner.empty() || inner == "solver.derivatives"
+                                      ? e.message()
+                                      : inner + ": " + e.message());
   }
   auto handles = std::make_shared<MissionParameters>(p.mission_tree, key_paths(p.keys),
                                                      p.problem_file.string(), p.shared);
