@@ -26,6 +26,14 @@ DiscreteState DiscreteTangent::moved(const DiscreteState& ds, Eigen::Index j, do
   return ds.moved(h * phase_start[j], shifts, attitude_shift);
 }
 
+double DiscreteTangent::step(double t, double dt_j, Eigen::Index j, double rel) const {
+  double s = std::max(std::abs(dt_j), std::abs(phase_start[j]));
+  if (ignitions.rows() > 0) s = std::max(s, ignitions.col(j).cwiseAbs().maxCoeff());
+  s /= std::max(std::abs(t), 1.0);
+  s = std::max(s, attitude.col(j).cwiseAbs().maxCoeff());
+  return s > 0.0 ? rel / s : 0.0;
+}
+
 TangentWorkspace::TangentWorkspace(const VariableRegistry& registry, int m) {
   if (m < 1) throw InputError("directions", "expected at least one direction");
   for (const VariableInfo& info : registry) slots_.emplace_back(info.offset, info.size);
@@ -46,17 +54,6 @@ void slot_indices(const Workspace& ws, const std::vector<VarId>& ids,
       out.push_back(static_cast<std::size_t>(v.data() - base) + k);
     }
   }
-}
-
-/// The step of the directional difference along column j of the time and the discrete
-/// instants: the largest move is `rel` of |t| (or of 1 s; of 1 for the attitude).
-double instant_step(double t, const RowVecX& dt, const DiscreteTangent& d, Eigen::Index j,
-                    double rel) {
-  double s = std::max(std::abs(dt[j]), std::abs(d.phase_start[j]));
-  if (d.ignitions.rows() > 0) s = std::max(s, d.ignitions.col(j).cwiseAbs().maxCoeff());
-  s /= std::max(std::abs(t), 1.0);
-  s = std::max(s, d.attitude.col(j).cwiseAbs().maxCoeff());
-  return s > 0.0 ? rel / s : 0.0;
 }
 
 /// The fallback of block_tangent: the block's Jacobian by central differences, one read at a
@@ -106,7 +103,7 @@ void differences_tangent(const Block& block, double t, const RowVecX& dt, Worksp
     const double t0 = t;
     for (Eigen::Index j = 0; j < m && block.uses_time_or_instants(); ++j) {
       if (dt[j] == 0.0 && dd.fixed(j)) continue;
-      const double h = instant_step(t0, dt, dd, j, rel);
+      const double h = dd.step(t0, dt[j], j, rel);
       const RowVecX unit = RowVecX::Unit(m, j);
       if (dd.fixed(j)) {
         add_column([&](double hh) { t = t0 + hh * dt[j]; }, h, unit);

@@ -51,6 +51,10 @@ struct DiscreteTangent {
   bool fixed(Eigen::Index j) const;
   /// The discrete state `ds` with its instants moved by h times column j.
   DiscreteState moved(const DiscreteState& ds, Eigen::Index j, double h) const;
+  /// The step h of a central difference along column j of the instants (and of a time
+  /// moving by dt_j with them) whose largest move is `rel` of |t| (or of 1 s; of 1 for the
+  /// attitude's entries). 0 when nothing moves.
+  double step(double t, double dt_j, Eigen::Index j, double rel) const;
 };
 
 /// For every slot of a workspace layout, its derivatives along m directions: row k of the

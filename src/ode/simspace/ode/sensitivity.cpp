@@ -56,11 +56,8 @@ class TangentRk4 {
  public:
   TangentRk4(SensitivitySystem& sys, int n, int m) : sys_(sys), n_(n), m_(m) {}
 
-  Slope slope(const TangentPoint& p) {
-    Slope s{VecX(n_), MatX(n_, m_)};
-    evaluate(p.t, p.x, p.dt, p.dx, s);
-    return s;
-  }
+  /// The slope at p into `out` (its storage reused from step to step).
+  void slope(const TangentPoint& p, Slope& out) { evaluate(p.t, p.x, p.dt, p.dx, out); }
 
   /// The step of size h (tangent dh) from a, whose slope is sa, into b.
   void step(const TangentPoint& a, const Slope& sa, double h, const RowVecX& dh, TangentPoint& b) {
@@ -184,7 +181,8 @@ SensitivityResult integrate_rk4_sensitivities(SensitivitySystem& sys, const Tang
   };
 
   TangentPoint a = start;
-  Slope sa = rk4.slope(a);
+  Slope sa;
+  rk4.slope(a, sa);
   TangentPoint b;
   Slope sb;
 
@@ -223,7 +221,7 @@ SensitivityResult integrate_rk4_sensitivities(SensitivitySystem& sys, const Tang
     if (!b.x.allFinite()) {
       throw NumericalError(fmt::format("the state is not finite at t = {} s", b.t));
     }
-    sb = rk4.slope(b);
+    rk4.slope(b, sb);
     ++result.steps;
 
     int first = -1;

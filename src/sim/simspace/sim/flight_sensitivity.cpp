@@ -20,19 +20,6 @@ namespace {
 /// scheduled instants): values smooth to rounding, so truncation ~1e-12 and rounding ~1e-10.
 constexpr double k_rel = 1e-6;
 
-/// The step along column j of (dt, dx, instants) whose largest relative move is k_rel.
-double direction_step(double t, const VecX& x, const RowVecX& dt, const MatX& dx,
-                      const flow::DiscreteTangent& instants, Eigen::Index j) {
-  double s = std::max(std::abs(dt[j]), std::abs(instants.phase_start[j]));
-  if (instants.ignitions.rows() > 0) s = std::max(s, instants.ignitions.col(j).cwiseAbs().maxCoeff());
-  s /= std::max(std::abs(t), 1.0);
-  s = std::max(s, instants.attitude.col(j).cwiseAbs().maxCoeff());
-  for (Eigen::Index i = 0; i < x.size(); ++i) {
-    s = std::max(s, std::abs(dx(i, j)) / std::max(std::abs(x[i]), 1.0));
-  }
-  return s > 0.0 ? k_rel / s : 0.0;
-}
-
 VecX mat_to_flat(const Mat3& m) { return Eigen::Map<const VecX>(m.data(), 9); }
 Mat3 flat_to_mat(const VecX& v) { return Eigen::Map<const Mat3>(v.data()); }
 
@@ -72,7 +59,6 @@ class SensitivityFlight {
   SensitivityRunResult run();
 
  private:
-  void check_phase(const PhaseConfig& phase, std::size_t k) const;
   void start_phase(std::size_t k);
   Mat3 start_attitude(std::size_t k, MatX& attitude_tangent);
   void activate(std::size_t k);
@@ -97,6 +83,11 @@ class SensitivityFlight {
   /// direction. Leaves the system on the nominal discrete state.
   template <typename F>
   MatX chain_rule(const F& f, const ode::TangentPoint& p, Eigen::Index rows);
+  /// d f / d(instants) applied to their tangents (rows x m) for f(ds), a function of the
+  /// discrete state: a central difference along each direction whose instants move (at the
+  /// reference time t for the step). Leaves the system on the nominal discrete state.
+  template <typename F>
+  MatX instant_part(const F& f, double t, Eigen::Index rows);
 
   const FlightModel& model_;
   std::span<const ParameterModels> parameters_;
@@ -142,10 +133,6 @@ SensitivityFlight::SensitivityFlight(const FlightModel& model,
   }
 }
 
-void SensitivityFlight::check_phase(const PhaseConfig& phase, std::size_t k) const {
-  check_phase_support(phase, k);
-}
-
 template <typename F>
 MatX SensitivityFlight::chain_rule(const F& f, const ode::TangentPoint& p, Eigen::Index rows) {
   MatX d = MatX::Zero(rows, m_);
@@ -168,13 +155,19 @@ MatX SensitivityFlight::chain_rule(const F& f, const ode::TangentPoint& p, Eigen
     const double h = k_rel * std::max(std::abs(p.t), 1.0);
     d += slope(f(p.t + h, p.x, ds_), f(p.t - h, p.x, ds_), h) * p.dt;
   }
-  const RowVecX no_dt = RowVecX::Zero(m_);
+  return d + instant_part([&](const DiscreteState& ds) { return f(p.t, p.x, ds); }, p.t, rows);
+}
+
+template <typename F>
+MatX SensitivityFlight::instant_part(const F& f, double t, Eigen::Index rows) {
+  MatX d = MatX::Zero(rows, m_);
   for (Eigen::Index j = 0; j < m_; ++j) {
     if (instants_.fixed(j)) continue;
-    const double h = direction_step(p.t, VecX(), no_dt, MatX(), instants_, j);
-    const DiscreteState plus = instants_.moved(ds_, j, h);
-    const DiscreteState minus = instants_.moved(ds_, j, -h);
-    d.col(j) += slope(f(p.t, p.x, plus), f(p.t, p.x, minus), h);
+    const double h = instants_.step(t, 0.0, j, k_rel);
+    const VecX s = (f(instants_.moved(ds_, j, h)) - f(instants_.moved(ds_, j, -h))) / (2.0 * h);
+    for (Eigen::Index r = 0; r < rows; ++r) {
+      if (std::isfinite(s[r])) d(r, j) = s[r];  // undefined there (NaN): no derivative
+    }
   }
   system_.use_discrete(ds_);
   return d;
@@ -240,7 +233,7 @@ void SensitivityFlight::activate(std::size_t k) {
 
 void SensitivityFlight::start_phase(std::size_t k) {
   const PhaseConfig& phase = model_.mission().phases.at(k);
-  check_phase(phase, k);
+  check_phase_support(phase, k);
   MatX attitude_tangent;
   const Mat3 attitude = start_attitude(k, attitude_tangent);
   ds_.begin_phase(k, point_.t, attitude);
@@ -301,19 +294,13 @@ ode::SensitivityEvent SensitivityFlight::with_partials(
           (plus.events[i].g(t, x) - minus.events[i].g(t, x)) / (2.0 * perturbed_[j].p->step);
     }
     // The instants' part (g through t_phase, the ignition times, the start attitude).
-    for (Eigen::Index j = 0; j < m_; ++j) {
-      if (instants_.fixed(j)) continue;
-      const double h = direction_step(t, x, RowVecX::Zero(m_), MatX::Zero(x.size(), m_),
-                                      instants_, j);
-      double gs[2];
-      for (int s = 0; s < 2; ++s) {
-        const DiscreteState moved = instants_.moved(ds_, j, s == 0 ? h : -h);
-        system_.use_discrete(moved);
-        gs[s] = g(t, x);
-      }
-      system_.use_discrete(ds_);
-      p.g_p[j] += (gs[0] - gs[1]) / (2.0 * h);
-    }
+    p.g_p += instant_part(
+                 [&](const DiscreteState& ds) {
+                   system_.use_discrete(ds);
+                   return VecX::Constant(1, g(t, x));
+                 },
+                 t, 1)
+                 .row(0);
     return p;
   };
   return out;
@@ -321,18 +308,14 @@ ode::SensitivityEvent SensitivityFlight::with_partials(
 
 RowVecX SensitivityFlight::scheduled_tangent(const PhaseConfig& phase, std::size_t index,
                                              const std::vector<PhaseEvents>& perturbed_events) {
-  RowVecX d = RowVecX::Zero(m_);
   const double s0 = make_phase_events(system_, phase, ds_).scheduled.at(index).t_s;
-  for (Eigen::Index j = 0; j < m_; ++j) {
-    if (instants_.fixed(j)) continue;
-    const double h = direction_step(s0, VecX(), RowVecX::Zero(m_), MatX(), instants_, j);
-    double s[2];
-    for (int k = 0; k < 2; ++k) {
-      const DiscreteState moved = instants_.moved(ds_, j, k == 0 ? h : -h);
-      s[k] = make_phase_events(system_, phase, moved).scheduled.at(index).t_s;
-    }
-    d[j] = (s[0] - s[1]) / (2.0 * h);
-  }
+  RowVecX d = instant_part(
+                  [&](const DiscreteState& ds) {
+                    return VecX::Constant(1, make_phase_events(system_, phase, ds)
+                                                 .scheduled.at(index).t_s);
+                  },
+                  s0, 1)
+                  .row(0);
   for (std::size_t j = 0; j < perturbed_.size(); ++j) {
     if (!perturbed_[j].active) continue;
     d[static_cast<Eigen::Index>(j)] += (perturbed_events[2 * j].scheduled.at(index).t_s -

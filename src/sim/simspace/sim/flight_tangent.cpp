@@ -25,17 +25,16 @@ void FlightTangentSystem::add_parameter(int j, FlightSystem& plus, FlightSystem&
 
 void FlightTangentSystem::tangent_derivatives(double t, const VecX& x, const RowVecX& dt,
                                               const MatX& dx, VecX& dxdt, MatX& d_dxdt) {
+  system_.tangent_derivatives(t, x, dt, dx, instants_, dxdt, d_dxdt, options_);
+  f_plus_.resize(x.size());
+  f_minus_.resize(x.size());
   for (const Parameter& p : parameters_) {
-    f_plus_.resize(x.size());
-    f_minus_.resize(x.size());
+    // df/dp_j at fixed state and instants (separate systems: the nominal one's evaluation
+    // stays in its workspace).
     p.plus->derivatives(t, x, f_plus_);
     p.minus->derivatives(t, x, f_minus_);
-    // df/dp_j at fixed state and instants; the tangent through the blocks is added below.
-    d_dxdt.col(p.column) = (f_plus_ - f_minus_) / (2.0 * p.step);
+    d_dxdt.col(p.column) += (f_plus_ - f_minus_) / (2.0 * p.step);
   }
-  MatX partial = d_dxdt;
-  system_.tangent_derivatives(t, x, dt, dx, instants_, dxdt, d_dxdt, options_);
-  for (const Parameter& p : parameters_) d_dxdt.col(p.column) += partial.col(p.column);
 }
 
 ode::EventPartials variable_partials(FlightSystem& system, VarId id, double t, const VecX& x,
