@@ -20,6 +20,7 @@
 #include "simspace/sim/run.hpp"
 #include "simspace/sim/trajectory.hpp"
 #include "simspace_testing.hpp"
+#include "studied_differences.hpp"
 
 namespace simspace::sim {
 namespace {
@@ -102,17 +103,7 @@ VecX studied_differences(io::MissionParameters& p, const VecX& nominal, Eigen::I
     lo[i] -= h;
     estimates.push_back((run_end(p, hi) - run_end(p, lo)) / (2.0 * h));
   }
-  std::size_t best = 1;
-  double least = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 1; k < estimates.size(); ++k) {
-    const double d = (estimates[k] - estimates[k - 1]).norm() /
-                     std::max(estimates[k].norm(), 1e-300);
-    if (d < least) {
-      least = d;
-      best = k;
-    }
-  }
-  return estimates[best];
+  return testing::studied_estimate(estimates);
 }
 
 void check_against_differences(const std::string& mission, const std::vector<std::string>& settings,
@@ -276,16 +267,7 @@ TEST(FlightSensitivity, TerminalElementsAndThePathMaximumOfQFollowByTheChainRule
                           (2.0 * h));
     }
     for (int k = 0; k < 6; ++k) {
-      // The step study per value: of two neighbouring steps that agree best, the finer.
-      double least = std::numeric_limits<double>::infinity();
-      double fd = 0.0;
-      for (std::size_t e = 1; e < estimates.size(); ++e) {
-        const double d = std::abs(estimates[e][k] - estimates[e - 1][k]);
-        if (d < least) {
-          least = d;
-          fd = estimates[e][k];
-        }
-      }
+      const double fd = testing::studied_component(estimates, k);  // the step study per value
       const double sens = k < 5 ? end.d(k, j) : top->d(5, j);
       // 1e-6 relative, plus 1e-9 of the value's scale in the optimisation example (10 km,
       // 1e-3, 1 deg, 10 km, 100 kg, 10 kPa) per typical change of the design: for the

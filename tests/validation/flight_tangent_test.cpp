@@ -22,6 +22,7 @@
 #include "simspace/sim/phase_runner.hpp"
 #include "simspace/sim/run.hpp"
 #include "simspace_testing.hpp"
+#include "studied_differences.hpp"
 
 namespace simspace::sim {
 namespace {
@@ -195,17 +196,7 @@ VecX studied_differences(const Fly& fly, const VecX& x0, const VecX& d) {
     e[x0.size()] = (hi.t - lo.t) / (2.0 * h);
     estimates.push_back(e);
   }
-  std::size_t best = 1;
-  double least = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 1; k < estimates.size(); ++k) {
-    const double disagreement =
-        (estimates[k] - estimates[k - 1]).norm() / std::max(estimates[k].norm(), 1e-300);
-    if (disagreement < least) {
-      least = disagreement;
-      best = k;
-    }
-  }
-  return estimates[best];
+  return testing::studied_estimate(estimates);
 }
 
 void check_phase_transition(PhaseSetup& s, const ode::SensitivityEvent& event,

@@ -17,6 +17,7 @@
 #include "simspace/io/mission_problem.hpp"
 #include "simspace/trajopt/mission_derivatives.hpp"
 #include "simspace/trajopt/mission_nlp.hpp"
+#include "studied_differences.hpp"
 
 namespace simspace::trajopt {
 namespace {
@@ -95,15 +96,7 @@ void check_derivatives(const std::string& name) {
       estimates.push_back((functions(nlp, hi) - functions(nlp, lo)) / (2.0 * f * scale));
     }
     for (Eigen::Index k = 0; k < f0.size(); ++k) {
-      double least = std::numeric_limits<double>::infinity();
-      double fd = 0.0;
-      for (std::size_t e = 1; e < estimates.size(); ++e) {
-        const double gap = std::abs(estimates[e][k] - estimates[e - 1][k]);
-        if (gap < least) {
-          least = gap;
-          fd = estimates[e][k];
-        }
-      }
+      const double fd = testing::studied_component(estimates, k);
       const Eigen::Index j = static_cast<Eigen::Index>(i);
       const std::size_t nt = nlp.terminal.size();
       const double sens = k == 0 ? d.d_objective[j]
