@@ -52,6 +52,11 @@ constraints:
 # (tests/validation/optimize_test.cpp runs both).
 solver:
   method: "nlopt:LD_SLSQP"
+  # Gradients by differences of runs (the default). `derivatives: sensitivities` takes them
+  # from one run per point instead (docs/optimization.md, "Derivatives of a flight from one
+  # run"): 34.17976 kg in 55 runs + 55 sensitivity runs, slower today (2.7 s against 0.34 s).
+  # `simspace optimize ... --set solver.derivatives=sensitivities` tries it without editing.
+  derivatives: finite_differences
   minimiser: bfgs
   max_outer: 40
   differences: forward
