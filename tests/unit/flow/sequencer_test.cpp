@@ -438,6 +438,46 @@ TEST(Sequence, LoopReadsThePreviousStepValueFromTheWorkspace) {
   EXPECT_NE(seq.format().find("fa: b[prev] -> a"), std::string::npos) << seq.format();
 }
 
+TEST(Sequence, BlocksForAnOutputAreItsWritersAndTheirsInPlanOrder) {
+  // x0 -> twice -> x1 -> inc -> x2, and x0 -> side -> x3: x2 needs twice and inc, not side.
+  VariableRegistry reg;
+  const VarId x0 = reg.add("x0", 1, "1", "given");
+  const VarId x1 = reg.add("x1", 1, "1", "2 x0");
+  const VarId x2 = reg.add("x2", 1, "1", "x1 + 1");
+  const VarId x3 = reg.add("x3", 1, "1", "x0 - 5");
+  const Linear inc("inc", {x1}, x2, 1.0, 1.0);
+  const Linear side("side", {x0}, x3, 1.0, -5.0);
+  const Linear twice("twice", {x0}, x1, 2.0, 0.0);
+  const std::vector<const Block*> blocks{&inc, &side, &twice};
+  const Sequence seq(blocks, reg, std::vector<VarId>{x0});
+  EXPECT_EQ(seq.blocks_for(std::vector<VarId>{x2}), (std::vector<const Block*>{&twice, &inc}));
+  EXPECT_EQ(seq.blocks_for(std::vector<VarId>{x3}), (std::vector<const Block*>{&side}));
+  EXPECT_EQ(seq.blocks_for(std::vector<VarId>{x0}).size(), 0u) << "an input needs no block";
+  // The subset gives x2 the value run() gives it, and leaves x3 alone.
+  Workspace ws(reg);
+  ws.scalar(x0) = 3.0;
+  ws.scalar(x3) = 99.0;
+  for (const Block* b : seq.blocks_for(std::vector<VarId>{x2})) b->evaluate(0.0, ws);
+  EXPECT_EQ(ws.scalar(x2), 7.0);
+  EXPECT_EQ(ws.scalar(x3), 99.0);
+}
+
+TEST(Sequence, BlocksForAnOutputOfAPlanWithALoopAreAllTheBlocks) {
+  // A loop reads a value of the previous step that a subset would not refresh.
+  VariableRegistry reg;
+  const VarId a = reg.add("a", 1, "1", "b + 1");
+  const VarId b = reg.add("b", 1, "1", "2 a");
+  const VarId c = reg.add("c", 1, "1", "given");
+  const VarId d = reg.add("d", 1, "1", "c");
+  const Linear fa("fa", {b}, a, 1.0, 1.0);
+  const Linear fb("fb", {a}, b, 2.0, 0.0);
+  const Linear fd("fd", {c}, d, 1.0, 0.0);
+  const std::vector<const Block*> blocks{&fa, &fb, &fd};
+  const Sequence seq(blocks, reg, std::vector<VarId>{c});
+  ASSERT_FALSE(seq.plan().previous_step_values.empty());
+  EXPECT_EQ(seq.blocks_for(std::vector<VarId>{d}).size(), 3u);
+}
+
 TEST(Sequence, WorkspaceFromAnotherRegistryIsAnError) {
   VariableRegistry reg;
   const VarId x = reg.add("x", 1, "1", "given");

@@ -470,6 +470,23 @@ Sequence::Sequence(std::span<const Block* const> blocks, const VariableRegistry&
   for (const std::size_t b : planned_->plan.block_order) ordered_.push_back(blocks[b]);
 }
 
+std::vector<const Block*> Sequence::blocks_for(std::span<const VarId> outputs) const {
+  if (!plan().previous_step_values.empty()) return ordered_;
+  std::vector<bool> wanted(variable_count_, false);
+  for (const VarId id : outputs) wanted.at(id.index) = true;
+  std::vector<const Block*> needed;
+  for (auto b = ordered_.rbegin(); b != ordered_.rend(); ++b) {
+    const auto& writes = (*b)->writes();
+    if (std::none_of(writes.begin(), writes.end(), [&](VarId w) { return wanted[w.index]; })) {
+      continue;
+    }
+    needed.push_back(*b);
+    for (const VarId r : (*b)->reads()) wanted[r.index] = true;
+  }
+  std::reverse(needed.begin(), needed.end());
+  return needed;
+}
+
 void Sequence::run(double t_s, Workspace& ws) const {
   if (ws.count() != variable_count_ || ws.total_size() != total_size_) {
     throw InputError("workspace", "laid out for " + std::to_string(ws.count()) + " variables (" +

@@ -89,6 +89,12 @@ class Sequence {
 
   /// The blocks in evaluation order.
   std::span<const Block* const> blocks() const noexcept { return ordered_; }
+  /// The blocks, in evaluation order, that computing `outputs` needs: each block writing one of
+  /// them and, in turn, each block writing what those read. Run in this order after the
+  /// inputs are loaded, they give `outputs` the values run() gives them (the other variables
+  /// keep stale values). Every block when the plan takes values from the previous step (a
+  /// loop), whose readers would see a value the subset did not refresh.
+  std::vector<const Block*> blocks_for(std::span<const VarId> outputs) const;
   /// The plan the order came from (indices refer to the constructor's `blocks`).
   const SequencePlan& plan() const noexcept { return planned_->plan; }
   /// The signatures the plan was made from (same indexing as the constructor's `blocks`).

@@ -56,81 +56,156 @@ void slot_indices(const Workspace& ws, const std::vector<VarId>& ids,
   }
 }
 
-/// The fallback of block_tangent: the block's Jacobian by central differences, one read at a
-/// time, each moved by `rel` of its own magnitude (or of 1), applied to the reads' tangents;
-/// then, per direction, a directional difference in the time and the discrete instants
-/// together (the discrete state moved as DiscreteTangent::moved). Reads whose tangent is zero
-/// are not moved.
+/// The moves of the discrete state's instants along each direction with its time (see
+/// DiscreteTangent::step), made once per evaluation of a sequence: every block that uses the
+/// time or the instants is differenced along the same moves.
+void make_instant_moves(double t, const RowVecX& dt, const Workspace& ws,
+                        TangentWorkspace& tangent, double rel) {
+  TangentWorkspace::Scratch& sc = tangent.scratch();
+  const DiscreteTangent& dd = tangent.discrete();
+  const Eigen::Index m = dt.size();
+  sc.moves.resize(static_cast<std::size_t>(m));
+  for (Eigen::Index j = 0; j < m; ++j) {
+    TangentWorkspace::InstantMove& move = sc.moves[static_cast<std::size_t>(j)];
+    move.fixed = dd.fixed(j);
+    move.h = dt[j] == 0.0 && move.fixed ? 0.0 : dd.step(t, dt[j], j, rel);
+    if (move.h == 0.0 || move.fixed) continue;
+    move.plus = dd.moved(ws.discrete(), j, move.h);
+    move.minus = dd.moved(ws.discrete(), j, -move.h);
+  }
+  sc.moves_made = true;
+}
+
+/// The central difference of the block's outputs (`writes`) in one input: `move(h)` sets it
+/// to nominal + h. Writes the slope into `slope` (0 where it is not finite).
+template <class Move>
+void central_slope(const Block& block, double& t, Workspace& ws, const Move& move, double h,
+                   TangentWorkspace::Scratch& sc, double* slope) {
+  std::span<double> v = ws.values();
+  const std::vector<std::size_t>& writes = sc.writes;
+  move(h);
+  block.evaluate(t, ws);
+  for (std::size_t i = 0; i < writes.size(); ++i) sc.plus[i] = v[writes[i]];
+  move(-h);
+  block.evaluate(t, ws);
+  for (std::size_t i = 0; i < writes.size(); ++i) {
+    const double s = (sc.plus[i] - v[writes[i]]) / (2.0 * h);
+    slope[i] = std::isfinite(s) ? s : 0.0;
+  }
+  move(0.0);
+}
+
+/// The block's Jacobian in its reads (those whose value is finite and whose tangent is not
+/// zero), one read at a time, each moved by `rel` of its own magnitude (or of 1), applied to
+/// the reads' tangents in one product: out (writes x m) = J (writes x active) R (active x m).
+void add_read_columns(const Block& block, double t, Workspace& ws, const TangentWorkspace& tangent,
+                      TangentWorkspace::Scratch& sc, double rel) {
+  std::span<double> v = ws.values();
+  const MatX& d = tangent.all();
+  const Eigen::Index m = d.cols();
+  sc.active.clear();
+  for (std::size_t k : sc.reads) {
+    if (std::isfinite(v[k]) && !d.row(static_cast<Eigen::Index>(k)).isZero(0.0)) {
+      sc.active.push_back(k);
+    }
+  }
+  const auto n_w = static_cast<Eigen::Index>(sc.writes.size());
+  const auto n_a = static_cast<Eigen::Index>(sc.active.size());
+  if (n_a == 0) return;
+  sc.jacobian.resize(static_cast<std::size_t>(n_w * n_a));
+  sc.read_tangents.resize(static_cast<std::size_t>(n_a * m));
+  Eigen::Map<MatX> jac(sc.jacobian.data(), n_w, n_a);
+  Eigen::Map<MatX> r(sc.read_tangents.data(), n_a, m);
+  for (Eigen::Index a = 0; a < n_a; ++a) {
+    const std::size_t k = sc.active[static_cast<std::size_t>(a)];
+    const double v0 = v[k];
+    const auto move = [&](double h) { v[k] = v0 + h; };
+    central_slope(block, t, ws, move, rel * std::max(std::abs(v0), 1.0), sc, jac.col(a).data());
+    r.row(a) = d.row(static_cast<Eigen::Index>(k));
+  }
+  Eigen::Map<MatX>(sc.out.data(), n_w, m).noalias() += jac.lazyProduct(r);  // small: no GEMM
+}
+
+/// Per direction j, the directional difference in the time (by dt_j) and the discrete
+/// instants together (the moves of make_instant_moves), added to column j of out.
+void add_instant_columns(const Block& block, double t0, Workspace& ws,
+                         const RowVecX& dt, TangentWorkspace::Scratch& sc,
+                         const DiscreteState*& original_ds) {
+  const Eigen::Index m = dt.size();
+  Eigen::Map<MatX> out(sc.out.data(), static_cast<Eigen::Index>(sc.writes.size()), m);
+  double t = t0;
+  sc.jacobian.resize(sc.writes.size());
+  double* slope = sc.jacobian.data();
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const TangentWorkspace::InstantMove& mv = sc.moves[static_cast<std::size_t>(j)];
+    if (mv.h == 0.0) continue;
+    if (mv.fixed) {
+      central_slope(block, t, ws, [&](double hh) { t = t0 + hh * dt[j]; }, mv.h, sc, slope);
+    } else {
+      original_ds = &ws.discrete();
+      const DiscreteState* nominal = original_ds;
+      const auto move = [&](double hh) {
+        t = t0 + hh * dt[j];
+        ws.set_discrete(hh > 0.0 ? *mv.plus : hh < 0.0 ? *mv.minus : *nominal);
+      };
+      central_slope(block, t, ws, move, mv.h, sc, slope);
+      original_ds = nullptr;
+    }
+    out.col(j) += Eigen::Map<const VecX>(slope, out.rows());
+  }
+}
+
+/// The fallback of block_tangent: the Jacobian in the reads (add_read_columns) and, for a
+/// block that uses them, the differences in the time and the instants (add_instant_columns),
+/// applied to their tangents. Restores the workspace's outputs and discrete state, also when
+/// the block throws.
 void differences_tangent(const Block& block, double t, const RowVecX& dt, Workspace& ws,
                          TangentWorkspace& tangent, double rel) {
   TangentWorkspace::Scratch& sc = tangent.scratch();
   slot_indices(ws, block.reads(), sc.reads);
   slot_indices(ws, block.writes(), sc.writes);
-  const std::vector<std::size_t>& reads = sc.reads;
-  const std::vector<std::size_t>& writes = sc.writes;
   std::span<double> v = ws.values();
   MatX& d = tangent.all();
   const Eigen::Index m = d.cols();
-  std::vector<double>& write0 = sc.write0;
-  std::vector<double>& plus = sc.plus;
-  write0.resize(writes.size());
-  plus.resize(writes.size());
-  for (std::size_t i = 0; i < writes.size(); ++i) write0[i] = v[writes[i]];
-  MatX& out = sc.out;
-  out.setZero(static_cast<Eigen::Index>(writes.size()), m);
+  const std::size_t n_w = sc.writes.size();
+  sc.write0.resize(n_w);
+  sc.plus.resize(n_w);
+  for (std::size_t i = 0; i < n_w; ++i) sc.write0[i] = v[sc.writes[i]];
+  sc.out.assign(n_w * static_cast<std::size_t>(m), 0.0);
   const DiscreteState* original_ds = nullptr;  // set while a moved discrete state is in ws
-  // Adds J_k (the outputs' slope in one input, `move` setting it to nominal + h) times `row`.
-  auto add_column = [&](const auto& move, double h, const RowVecX& row) {
-    move(h);
-    block.evaluate(t, ws);
-    for (std::size_t i = 0; i < writes.size(); ++i) plus[i] = v[writes[i]];
-    move(-h);
-    block.evaluate(t, ws);
-    for (std::size_t i = 0; i < writes.size(); ++i) {
-      const double slope = (plus[i] - v[writes[i]]) / (2.0 * h);
-      if (std::isfinite(slope)) out.row(static_cast<Eigen::Index>(i)) += slope * row;
-    }
-    move(0.0);
-  };
   try {
-    for (std::size_t k : reads) {
-      const double v0 = v[k];
-      const RowVecX row = d.row(static_cast<Eigen::Index>(k));
-      if (!std::isfinite(v0) || row.isZero(0.0)) continue;
-      add_column([&](double h) { v[k] = v0 + h; }, rel * std::max(std::abs(v0), 1.0), row);
-    }
-    const DiscreteTangent& dd = tangent.discrete();
-    const double t0 = t;
-    for (Eigen::Index j = 0; j < m && block.uses_time_or_instants(); ++j) {
-      if (dt[j] == 0.0 && dd.fixed(j)) continue;
-      const double h = dd.step(t0, dt[j], j, rel);
-      const RowVecX unit = RowVecX::Unit(m, j);
-      if (dd.fixed(j)) {
-        add_column([&](double hh) { t = t0 + hh * dt[j]; }, h, unit);
-        continue;
-      }
-      original_ds = &ws.discrete();
-      const DiscreteState plus_ds = dd.moved(*original_ds, j, h);
-      const DiscreteState minus_ds = dd.moved(*original_ds, j, -h);
-      add_column(
-          [&](double hh) {
-            t = t0 + hh * dt[j];
-            ws.set_discrete(hh > 0.0 ? plus_ds : hh < 0.0 ? minus_ds : *original_ds);
-          },
-          h, unit);
-      original_ds = nullptr;
+    add_read_columns(block, t, ws, tangent, sc, rel);
+    if (block.uses_time_or_instants()) {
+      if (!sc.moves_made) make_instant_moves(t, dt, ws, tangent, rel);
+      add_instant_columns(block, t, ws, dt, sc, original_ds);
     }
   } catch (...) {
-    for (std::size_t i = 0; i < writes.size(); ++i) v[writes[i]] = write0[i];
+    for (std::size_t i = 0; i < n_w; ++i) v[sc.writes[i]] = sc.write0[i];
     if (original_ds != nullptr) ws.set_discrete(*original_ds);
     throw;
   }
-  for (std::size_t i = 0; i < writes.size(); ++i) {
-    v[writes[i]] = write0[i];
-    const Eigen::Index w = static_cast<Eigen::Index>(writes[i]);
-    d.row(w) = std::isfinite(write0[i]) ? RowVecX(out.row(static_cast<Eigen::Index>(i)))
-                                        : RowVecX::Zero(m);
+  const Eigen::Map<const MatX> out(sc.out.data(), static_cast<Eigen::Index>(n_w), m);
+  for (std::size_t i = 0; i < n_w; ++i) {
+    v[sc.writes[i]] = sc.write0[i];
+    const auto w = static_cast<Eigen::Index>(sc.writes[i]);
+    if (std::isfinite(sc.write0[i])) {
+      d.row(w) = out.row(static_cast<Eigen::Index>(i));
+    } else {
+      d.row(w).setZero();
+    }
   }
+}
+
+/// block_tangent without the argument checks, with the instants' moves of the current
+/// sequence evaluation (Scratch::moves_made).
+void one_block_tangent(const Block& block, double t, const RowVecX& dt, Workspace& ws,
+                       TangentWorkspace& tangent, const TangentOptions& options) {
+  if (options.exact_blocks && block.has_exact_tangent() &&
+      tangent.directions() <= k_max_exact_directions) {
+    block.evaluate_tangent(t, dt, ws, tangent);
+    return;
+  }
+  differences_tangent(block, t, dt, ws, tangent, options.relative_step);
 }
 
 }  // namespace
@@ -142,17 +217,19 @@ void block_tangent(const Block& block, double t, const RowVecX& dt, Workspace& w
                                        " directions, the workspace's " +
                                        std::to_string(tangent.directions()));
   }
-  if (options.exact_blocks && block.has_exact_tangent() &&
-      tangent.directions() <= k_max_exact_directions) {
-    block.evaluate_tangent(t, dt, ws, tangent);
-    return;
-  }
-  differences_tangent(block, t, dt, ws, tangent, options.relative_step);
+  tangent.scratch().moves_made = false;
+  one_block_tangent(block, t, dt, ws, tangent, options);
 }
 
 void run_tangent(const Sequence& sequence, double t, const RowVecX& dt, Workspace& ws,
                  TangentWorkspace& tangent, const TangentOptions& options) {
-  for (const Block* block : sequence.blocks()) block_tangent(*block, t, dt, ws, tangent, options);
+  if (dt.size() != tangent.directions()) {
+    throw InputError("tangent", "the time's tangent has " + std::to_string(dt.size()) +
+                                    " directions, the workspace's " +
+                                    std::to_string(tangent.directions()));
+  }
+  tangent.scratch().moves_made = false;
+  for (const Block* block : sequence.blocks()) one_block_tangent(*block, t, dt, ws, tangent, options);
 }
 
 // ---- helpers of exact block tangents ---------------------------------------------------

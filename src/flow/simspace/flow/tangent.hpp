@@ -20,6 +20,7 @@
 #include <Eigen/Dense>
 #include <unsupported/Eigen/AutoDiff>
 
+#include <optional>
 #include <vector>
 
 #include "simspace/flow/block.hpp"
@@ -84,11 +85,20 @@ class TangentWorkspace {
   DiscreteTangent discrete_;
 
  public:
-  /// Buffers of the difference fallback, reused from block to block (no allocation).
+  /// The discrete state with its instants moved along one direction, both ways, for the
+  /// fallback's difference in the time and the instants (DiscreteTangent::moved).
+  struct InstantMove {
+    double h = 0.0;  ///< the step (DiscreteTangent::step); 0: nothing moves along j
+    bool fixed = true;  ///< no instant moves along j (only the time, by dt_j)
+    std::optional<DiscreteState> plus, minus;  ///< set when not fixed
+  };
+  /// Buffers of the difference fallback, reused from block to block (no allocation once
+  /// grown). The instants' moves are made once per evaluation of a sequence, for every block.
   struct Scratch {
-    std::vector<std::size_t> reads, writes;
-    std::vector<double> write0, plus;
-    MatX out;
+    std::vector<std::size_t> reads, writes, active;
+    std::vector<double> write0, plus, jacobian, read_tangents, out;
+    std::vector<InstantMove> moves;
+    bool moves_made = false;
   };
   Scratch& scratch() noexcept { return scratch_; }
 

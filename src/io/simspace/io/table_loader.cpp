@@ -5,8 +5,14 @@
 
 #include <algorithm>
 #include <array>
+#include <filesystem>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <unordered_map>
 #include <utility>
 
+#include "simspace/core/input_file.hpp"
 #include "simspace/core/text.hpp"
 #include "simspace/io/config_loader.hpp"
 #include "simspace/io/loader_support.hpp"
@@ -133,9 +139,9 @@ void reject_unread_columns(const CsvTable& csv, std::span<const ColumnSpec> spec
   }
 }
 
-/// The columns `specs` of the CSV file named at `file` (a table's `file:` key).
-std::vector<Column> read_csv_columns(const ConfigNode& file, std::span<const ColumnSpec> specs) {
-  const CsvTable csv = load_csv(file.as_path(), file.where());
+/// The columns `specs` of the CSV text `csv` (from the `file:` node `file`).
+std::vector<Column> csv_columns(const CsvTable& csv, const ConfigNode& file,
+                                std::span<const ColumnSpec> specs) {
   std::vector<Column> out;
   for (const ColumnSpec& spec : specs) {
     const std::span<const double> values = csv.values(spec.name, spec.dim);
@@ -152,6 +158,60 @@ std::vector<Column> read_csv_columns(const ConfigNode& file, std::span<const Col
     out.push_back(std::move(c));
   }
   reject_unread_columns(csv, specs, file);
+  return out;
+}
+
+/// The identity of a CSV read: the file's path and text, and the columns asked for (names,
+/// dimensions, accepted ranges).
+std::string csv_read_key(const std::string& path, const std::string& text,
+                         std::span<const ColumnSpec> specs) {
+  std::string key = fmt::format("{}|{}|{}", path, text.size(), std::hash<std::string>{}(text));
+  for (const ColumnSpec& s : specs) {
+    key += fmt::format("|{}:{},{},{},{},{}:{}", s.name, s.dim.length, s.dim.mass, s.dim.time,
+                       s.dim.temperature, s.dim.angle, static_cast<const void*>(s.range));
+  }
+  return key;
+}
+
+/// Columns parsed from CSV files, kept for the process: an optimiser rebuilding its mission
+/// for every design point (a vehicle key) reads the same tables each time, and parsing them
+/// (units, ranges, locations) costs far more than reading the text. Keyed on the text itself,
+/// so a file changed on disk is parsed again. Thread-safe; reads that fail are not kept.
+class CsvColumnsCache {
+ public:
+  std::optional<std::vector<Column>> find(const std::string& key) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = entries_.find(key);
+    if (it == entries_.end()) return std::nullopt;
+    return it->second;
+  }
+  void insert(std::string key, const std::vector<Column>& columns) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (entries_.size() >= k_max_entries) entries_.clear();
+    entries_.emplace(std::move(key), columns);
+  }
+
+ private:
+  static constexpr std::size_t k_max_entries = 256;
+  std::mutex mutex_;
+  std::unordered_map<std::string, std::vector<Column>> entries_;
+};
+
+CsvColumnsCache& csv_columns_cache() {
+  static CsvColumnsCache cache;
+  return cache;
+}
+
+/// The columns `specs` of the CSV file named at `file` (a table's `file:` key).
+std::vector<Column> read_csv_columns(const ConfigNode& file, std::span<const ColumnSpec> specs) {
+  const std::filesystem::path path = file.as_path();
+  const std::string text = read_input_file(path, file.where());
+  std::string key = csv_read_key(path.string(), text, specs);
+  if (std::optional<std::vector<Column>> kept = csv_columns_cache().find(key)) {
+    return std::move(*kept);
+  }
+  std::vector<Column> out = csv_columns(parse_csv(text, path.string()), file, specs);
+  csv_columns_cache().insert(std::move(key), out);
   return out;
 }
 

@@ -111,6 +111,9 @@ void FlightSystem::set_phase(const PhaseComputation* phase, double phase_start_s
   if (phase) ws_.set_discrete(phase->discrete());
   phase_start_s_ = phase_start_s;
   memo_valid_ = false;
+  // A later phase's computation may be made at the address of one destroyed: forget the
+  // subset, whose blocks belonged to it.
+  output_blocks_ = OutputBlocks{};
   // The slots check_finite scans: what the phase's blocks write, less the variables that may
   // be undefined, adjacent slots merged.
   finite_slots_.clear();
@@ -167,6 +170,44 @@ void FlightSystem::evaluate(double t, const VecX& x) {
   memo_version_ = version;
   memo_x_ = x;  // same size: no allocation
   memo_valid_ = true;
+}
+
+void FlightSystem::evaluate_outputs(double t, const VecX& x, std::span<const VarId> outputs) {
+  if (!phase_) throw NumericalError("flight system evaluated before a phase was set");
+  const std::uint64_t version = ws_.discrete().version();
+  if (memo_valid_ && t == memo_t_s_ && version == memo_version_ && x == memo_x_) return;
+  OutputBlocks& ob = output_blocks_;
+  if (ob.phase == nullptr || !std::equal(ob.outputs.begin(), ob.outputs.end(), outputs.begin(),
+                                        outputs.end())) {
+    ob.phase = phase_;  // set_phase resets it
+    ob.outputs.assign(outputs.begin(), outputs.end());
+    ob.blocks = phase_->sequence().blocks_for(outputs);
+  }
+  memo_valid_ = false;
+  load(t, x);
+  const VariableRegistry& reg = model_.registry();
+  try {
+    for (const Block* block : ob.blocks) {
+      block->evaluate(t, ws_);
+      for (VarId id : block->writes()) {
+        if (reg.may_be_undefined(id)) continue;
+        const std::span<const double> v = ws_.view(id);
+        if (!std::all_of(v.begin(), v.end(), [](double d) { return std::isfinite(d); })) {
+          throw NumericalError("non-finite output");  // reported below, with its origin
+        }
+      }
+    }
+  } catch (const NumericalError&) {
+    full_sample(t, x);
+  } catch (const env::OutOfRange&) {
+    full_sample(t, x);
+  }
+}
+
+void FlightSystem::full_sample(double t, const VecX& x) {
+  // The whole sequence: its checks throw naming the variable, the block and its keys.
+  evaluate(t, x);
+  check_finite(t);
 }
 
 void FlightSystem::check_finite(double t_s) const {

@@ -117,6 +117,12 @@ class FlightSystem final : public ode::System {
   /// second run at the same (t, x) would give the same values. Throws NumericalError when no
   /// phase is set and InputError when x does not have dimension() components.
   void evaluate(double t, const VecX& x);
+  /// Computes `outputs` only at (t, x): runs the blocks they need (Sequence::blocks_for) and
+  /// checks what those blocks wrote as check_finite does. The outputs then hold evaluate's
+  /// values, bit for bit; other variables may be stale, so the memo is forgotten (unless it
+  /// already held (t, x), when nothing runs). For samples that read a few variables between
+  /// the integrator's points (an optimiser's dynamic pressure on the output grid).
+  void evaluate_outputs(double t, const VecX& x, std::span<const VarId> outputs);
   /// Sets the phase whose sequence evaluate runs; forgets the memo.
   void set_phase(const PhaseComputation* phase, double phase_start_s);
   const Workspace& workspace() const noexcept { return ws_; }
@@ -132,6 +138,8 @@ class FlightSystem final : public ode::System {
 
  private:
   void load(double t, const VecX& x);
+  /// evaluate and check_finite at (t, x): where a subset of evaluate_outputs failed.
+  void full_sample(double t, const VecX& x);
   /// The slow path of check_finite: finds and reports the first non-finite value.
   [[noreturn]] void report_non_finite(double t_s) const;
   /// The slow path of a block that threw (a NaN reaching a model that checks its inputs, a
@@ -168,6 +176,14 @@ class FlightSystem final : public ode::System {
   const PhaseComputation* phase_ = nullptr;
   /// (offset, size) of the workspace slots check_finite scans, set with the phase.
   std::vector<std::pair<std::size_t, std::size_t>> finite_slots_;
+  /// evaluate_outputs' last subset: the outputs it was asked for and their blocks, in the
+  /// current phase (set_phase forgets it).
+  struct OutputBlocks {
+    const PhaseComputation* phase = nullptr;
+    std::vector<VarId> outputs;
+    std::vector<const Block*> blocks;
+  };
+  OutputBlocks output_blocks_;
   double phase_start_s_ = 0.0;
   bool memo_valid_ = false;  // ws_ holds the values at (memo_t_s_, memo_x_)
   double memo_t_s_ = 0.0;

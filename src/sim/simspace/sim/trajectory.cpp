@@ -275,6 +275,9 @@ std::vector<double> sample_trajectory(FlightSystem& system, const DiscreteState&
 
 namespace {
 
+/// The most columns sample_columns computes by a subset of the blocks.
+constexpr std::size_t k_max_direct_columns = 16;
+
 /// The flight variable a column is, for the columns that are one (an invalid VarId otherwise).
 VarId direct_variable(const FlightVariables& v, std::string_view column) {
   const std::pair<std::string_view, VarId> direct[] = {
@@ -297,20 +300,25 @@ std::vector<double> sample_columns(FlightSystem& system, const DiscreteState& di
   const FlightVariables& v = system.model().vars();
   std::vector<double> row(k_columns.size(), std::numeric_limits<double>::quiet_NaN());
   row[0] = t;
-  bool evaluated = false;
+  std::array<VarId, 2 * k_max_direct_columns> ids;
+  std::size_t n = 0;
   for (const std::size_t c : columns) {
     const std::string_view name = k_columns.at(c).name;
     if (name == "t") continue;
     const bool q_alpha = name == "q_alpha";  // qbar times alpha_total, both flight variables
     const VarId id = q_alpha ? v.qbar : direct_variable(v, name);
-    if (id == VarId{}) return sample_trajectory(system, discrete, t, x);
-    if (!evaluated) {
-      system.evaluate(t, x);
-      system.check_finite(t);
-      evaluated = true;
-    }
-    const Workspace& ws = system.workspace();
-    row[c] = q_alpha ? ws.scalar(v.qbar) * ws.scalar(v.alpha_total) : ws.scalar(id);
+    if (id == VarId{} || n + 2 > ids.size()) return sample_trajectory(system, discrete, t, x);
+    ids[n++] = id;
+    if (q_alpha) ids[n++] = v.alpha_total;
+  }
+  if (n == 0) return row;
+  system.evaluate_outputs(t, x, std::span<const VarId>(ids.data(), n));
+  const Workspace& ws = system.workspace();
+  for (const std::size_t c : columns) {
+    const std::string_view name = k_columns.at(c).name;
+    if (name == "t") continue;
+    row[c] = name == "q_alpha" ? ws.scalar(v.qbar) * ws.scalar(v.alpha_total)
+                               : ws.scalar(direct_variable(v, name));
   }
   return row;
 }

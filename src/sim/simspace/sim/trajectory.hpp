@@ -51,8 +51,10 @@ std::vector<double> sample_trajectory(FlightSystem& system, const DiscreteState&
 /// A row of the full width holding only `t` and the columns `columns` (indices into
 /// trajectory_columns()), NaN elsewhere: the cheap row of a run that reads a few columns
 /// between its events (an optimiser's path constraints). Columns that are flight variables
-/// (altitude, Mach, qbar, incidences, thrust, mass, the atmosphere) are read from the system's
-/// evaluation; any other one computes the whole sample. Checks finiteness as the full sample.
+/// (altitude, Mach, qbar, incidences, thrust, mass, the atmosphere) are computed by the blocks
+/// they need alone (FlightSystem::evaluate_outputs: the dynamic pressure needs neither the
+/// steering nor the propulsion), with the values of a whole evaluation, and what those blocks
+/// wrote is checked finite; any other column computes the whole sample.
 std::vector<double> sample_columns(FlightSystem& system, const DiscreteState& discrete,
                                    double t_s, const VecX& x,
                                    std::span<const std::size_t> columns);
