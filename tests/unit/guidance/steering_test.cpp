@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <initializer_list>
+
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -290,6 +292,34 @@ TEST(HoldAttitude, HoldsThePhaseStartOrTheGivenLaunchInertialAttitude) {
   EXPECT_NEAR(launch_inertial_pitch_rad(cmd.dcm_body_from_eci, in.dcm_launch_i_from_eci), 1.0,
               k_dcm_tol);
   EXPECT_EQ(cmd.omega_body_rad_s, Vec3::Zero());
+}
+
+TEST(SteeringLaws, WithoutARateTheAttitudeIsTheSameBitForBitAndTheRateIsLeftZero) {
+  // A 3-DOF flight reads the attitude alone (needs_rate = false): the laws that skip their
+  // feed-forward must not change the attitude they command.
+  GuidanceInput in = pad_input();
+  in.dcm_ned_from_eci = math::dcm_from_euler321(0.4, -0.7, 1.9);
+  in.v_rel_ned_m_s = Vec3(300.0, 200.0, -800.0);
+  in.v_eci_m_s = Vec3(100.0, 7000.0, 300.0);
+  in.r_eci_m = Vec3(6.4e6, 1e5, 2e5);
+  in.t_phase_s = 20.0;
+  in.dcm_body_from_eci_at_phase_start =
+      VerticalRise({.launch_azimuth_rad = 0.3}).command(in).dcm_body_from_eci;
+  EulerAngleTableConfig table;
+  table.times_s = {0.0, 10.0, 30.0};
+  table.angles_rad = {Vec3(0.2, 1.5, 0.0), Vec3(0.2, 1.3, 0.1), Vec3(0.4, 0.9, 0.1)};
+  const GravityTurn turn({.launch_azimuth_rad = 0.2, .roll_rad = 0.6});
+  const PitchRate pitch({.launch_azimuth_rad = 0.3, .pitch_rate_rad_s = -0.01, .roll_rad = 0.0});
+  const EulerAngleTable euler(table);
+  for (const SteeringLaw* law : std::initializer_list<const SteeringLaw*>{&turn, &pitch, &euler}) {
+    GuidanceInput no_rate = in;
+    no_rate.needs_rate = false;
+    const AttitudeCommand full = law->command(in);
+    const AttitudeCommand attitude = law->command(no_rate);
+    EXPECT_EQ(attitude.dcm_body_from_eci, full.dcm_body_from_eci);
+    EXPECT_GT(full.omega_body_rad_s.norm(), 0.0) << "the case must have a rate to skip";
+    EXPECT_EQ(attitude.omega_body_rad_s, Vec3::Zero());
+  }
 }
 
 TEST(EulerAngleTable, InterpolatesLinearlyAndHonoursTheEndsPolicy) {

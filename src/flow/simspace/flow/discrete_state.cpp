@@ -57,9 +57,4 @@ void DiscreteState::set_steering_program(const SteeringProgram& program) {
   ++version_;
 }
 
-bool DiscreteState::burning(const vehicle::Vehicle& vehicle, std::size_t i) const {
-  return !std::isnan(ignition_time_s(i)) && !cut_off(i) &&
-         attached_.stage(vehicle.motor_stage(i)) && attached_.stage(vehicle.motor_tank(i));
-}
-
 }  // namespace simspace::flow

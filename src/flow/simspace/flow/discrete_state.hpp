@@ -1,6 +1,7 @@
 #pragma once
 /// The discrete state of a flight: what changes only at events and phase transitions.
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -27,8 +28,12 @@ class DiscreteState {
   bool cut_off(std::size_t i) const { return cut_off_.at(i) != 0; }
   /// Whether motor `i` of `vehicle` (the vehicle this state was built for) burns: ignited, not
   /// shut down, and both its stage and the stage of its tank (the tank of stage k is tank k;
-  /// a cross-fed engine draws on another stage's) attached.
-  bool burning(const vehicle::Vehicle& vehicle, std::size_t i) const;
+  /// a cross-fed engine draws on another stage's) attached. Inline: the propulsion block asks
+  /// it of every motor at every evaluation.
+  bool burning(const vehicle::Vehicle& vehicle, std::size_t i) const {
+    return !std::isnan(ignition_time_s_.at(i)) && cut_off_.at(i) == 0 &&
+           attached_.stage(vehicle.motor_stage(i)) && attached_.stage(vehicle.motor_tank(i));
+  }
   std::size_t phase() const noexcept { return phase_; }
   double phase_start_s() const noexcept { return phase_start_s_; }
   const Mat3& dcm_body_from_eci_at_phase_start() const noexcept { return dcm_at_phase_start_; }

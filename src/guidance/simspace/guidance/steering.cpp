@@ -44,6 +44,7 @@ AttitudeCommand launch_plane_command(const GuidanceInput& in, double azimuth_rad
   AttitudeCommand cmd;
   cmd.dcm_body_from_eci =
       math::dcm_from_euler321(azimuth_rad, pitch_rad, roll_rad) * in.dcm_launch_i_from_eci;
+  if (!in.needs_rate) return cmd;
   cmd.omega_body_rad_s =
       math::body_rates_from_euler321_rates(angles_rad, Vec3(0.0, pitch_rate_rad_s, 0.0));
   return cmd;
@@ -99,6 +100,7 @@ AttitudeCommand euler_command(const GuidanceInput& in, math::EulerSequence seque
   AttitudeCommand cmd;
   cmd.dcm_body_from_eci =
       math::dcm_from_euler(sequence, angles_rad) * dcm_reference_from_eci(in, reference);
+  if (!in.needs_rate) return cmd;
   cmd.omega_body_rad_s = math::body_rates_from_euler_rates(sequence, angles_rad, rates_rad_s);
   return cmd;
 }
@@ -234,6 +236,7 @@ AttitudeCommand GravityTurn::do_command(const GuidanceInput& in) const {
       vertical ? azimuth_ : math::SinCos{v.y() / horizontal_m_s, v.x() / horizontal_m_s};
   const math::SinCos gamma{-v.z() / speed_m_s, horizontal_m_s / speed_m_s};
   cmd.dcm_body_from_eci = math::dcm_from_euler321(heading, gamma, roll_) * in.dcm_ned_from_eci;
+  if (!in.needs_rate) return cmd;
 
   // Feed-forward rate (header comment). All vectors in ECI unless named _ned.
   const Mat3& c_ned_eci = in.dcm_ned_from_eci;

@@ -43,6 +43,10 @@ struct GuidanceInput {
   double earth_rate_rad_s = 0.0;  ///< earth rotation rate about ECI z [rad/s]
   /// The explicit guidance's thrust-direction program (the discrete state's; ExplicitSteering).
   flow::SteeringProgram steering_program{};
+  /// Whether the caller reads the command's rate. A 3-DOF flight takes the attitude alone
+  /// (AttitudeSteeringBlock): the laws then may leave AttitudeCommand::omega_body_rad_s zero
+  /// rather than compute a feed-forward nobody reads.
+  bool needs_rate = true;
 };
 
 /// A commanded attitude and its feed-forward rate.

@@ -53,6 +53,7 @@ AttitudeSteeringBlock::AttitudeSteeringBlock(const dynamics::FlightVariables& v,
 void AttitudeSteeringBlock::do_evaluate(double t_s, flow::Workspace& ws) const {
   GuidanceInput in = translational_input(v_, setup_, t_s, ws);
   in.dcm_body_from_eci = in.dcm_body_from_eci_at_phase_start;
+  in.needs_rate = false;  // the attitude is the state's: no rate is read
   flow::put33(ws, v_.dcm_body_from_eci) = setup_.law->command(in).dcm_body_from_eci;
 }
 

@@ -69,6 +69,14 @@ Mat3 skew(const Vec3& v) {
   return m;
 }
 
+namespace {
+
+SinCos sin_cos(double angle_rad) {
+  return {std::sin(angle_rad), std::cos(angle_rad)};
+}
+
+}  // namespace
+
 Mat3 rot_x(double angle_rad) {
   const double c = std::cos(angle_rad);
   const double s = std::sin(angle_rad);
@@ -125,6 +133,10 @@ EulerSequence euler_sequence_from_string(std::string_view text, const std::strin
 }
 
 Mat3 dcm_from_euler(EulerSequence seq, const Vec3& angles_rad) {
+  if (seq == EulerSequence::zyx) {  // the common 3-2-1: its closed form, no matrix products
+    return dcm_from_euler321(sin_cos(angles_rad[0]), sin_cos(angles_rad[1]),
+                             sin_cos(angles_rad[2]));
+  }
   const SequenceAxes s = axes_of(seq);
   return rot_axis(s.axis[2], angles_rad[2]) * rot_axis(s.axis[1], angles_rad[1]) *
          rot_axis(s.axis[0], angles_rad[0]);
@@ -165,7 +177,7 @@ Vec3 euler_from_dcm(EulerSequence seq, const Mat3& dcm) {
 }
 
 Mat3 dcm_from_euler321(double yaw_rad, double pitch_rad, double roll_rad) {
-  return dcm_from_euler(EulerSequence::zyx, Vec3(yaw_rad, pitch_rad, roll_rad));
+  return dcm_from_euler321(sin_cos(yaw_rad), sin_cos(pitch_rad), sin_cos(roll_rad));
 }
 
 Mat3 dcm_from_euler321(const SinCos& y, const SinCos& p, const SinCos& r) {
