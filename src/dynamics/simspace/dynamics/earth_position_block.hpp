@@ -24,6 +24,7 @@ class EarthPositionBlock final : public flow::Block {
   EarthPositionBlock(const FlightVariables& v, EarthRotation rotation, math::Ellipsoid shape);
 
  private:
+  bool uses_instants() const noexcept override { return false; }  // the time alone
   void do_evaluate(double t_s, flow::Workspace& ws) const override;
   FlightVariables v_;
   EarthRotation rotation_;

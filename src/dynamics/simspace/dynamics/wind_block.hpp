@@ -15,6 +15,7 @@ class WindBlock final : public flow::Block {
   WindBlock(const FlightVariables& v, std::shared_ptr<const env::Wind> wind);
 
  private:
+  bool uses_instants() const noexcept override { return false; }  // the time alone
   void do_evaluate(double t_s, flow::Workspace& ws) const override;
   FlightVariables v_;
   std::shared_ptr<const env::Wind> wind_;

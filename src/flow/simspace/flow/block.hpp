@@ -48,6 +48,11 @@ class Block {
   /// state's instants (ignition times, phase start, start attitude) other than through the
   /// declared reads. When not, the difference tangent skips its time-and-instants directions.
   virtual bool uses_time_or_instants() const noexcept { return true; }
+  /// Of a block that uses_time_or_instants: whether its outputs depend on the discrete state's
+  /// instants, or on the time argument alone (the earth's rotation angle, a wind that varies
+  /// in time). When on the time alone, the difference tangent takes one derivative in t for
+  /// every direction instead of one difference per direction.
+  virtual bool uses_instants() const noexcept { return true; }
   /// Writes the tangents of the block's outputs from those of its inputs, at time t_s whose
   /// tangent is dt; `ws` holds the nominal values. Only for a block with an exact tangent
   /// (InputError otherwise).

@@ -155,10 +155,24 @@ void add_instant_columns(const Block& block, double t0, Workspace& ws,
   }
 }
 
+/// For a block whose outputs depend on the time but on no instant: the central difference in
+/// t (moved by `rel` of |t|, or of 1 s) times each direction's dt, added to out.
+void add_time_column(const Block& block, double t0, Workspace& ws, const RowVecX& dt,
+                     TangentWorkspace::Scratch& sc, double rel) {
+  if (dt.isZero(0.0)) return;
+  const Eigen::Index m = dt.size();
+  Eigen::Map<MatX> out(sc.out.data(), static_cast<Eigen::Index>(sc.writes.size()), m);
+  sc.jacobian.resize(sc.writes.size());
+  double t = t0;
+  central_slope(block, t, ws, [&](double h) { t = t0 + h; }, rel * std::max(std::abs(t0), 1.0),
+                sc, sc.jacobian.data());
+  out.noalias() += Eigen::Map<const VecX>(sc.jacobian.data(), out.rows()) * dt;
+}
+
 /// The fallback of block_tangent: the Jacobian in the reads (add_read_columns) and, for a
-/// block that uses them, the differences in the time and the instants (add_instant_columns),
-/// applied to their tangents. Restores the workspace's outputs and discrete state, also when
-/// the block throws.
+/// block that uses them, the differences in the time and the instants (add_instant_columns;
+/// add_time_column for a block that uses the time alone), applied to their tangents. Restores
+/// the workspace's outputs and discrete state, also when the block throws.
 void differences_tangent(const Block& block, double t, const RowVecX& dt, Workspace& ws,
                          TangentWorkspace& tangent, double rel) {
   TangentWorkspace::Scratch& sc = tangent.scratch();
@@ -175,7 +189,9 @@ void differences_tangent(const Block& block, double t, const RowVecX& dt, Worksp
   const DiscreteState* original_ds = nullptr;  // set while a moved discrete state is in ws
   try {
     add_read_columns(block, t, ws, tangent, sc, rel);
-    if (block.uses_time_or_instants()) {
+    if (block.uses_time_or_instants() && !block.uses_instants()) {
+      add_time_column(block, t, ws, dt, sc, rel);
+    } else if (block.uses_time_or_instants()) {
       if (!sc.moves_made) make_instant_moves(t, dt, ws, tangent, rel);
       add_instant_columns(block, t, ws, dt, sc, original_ds);
     }
