@@ -54,7 +54,7 @@ solver:
   method: "nlopt:LD_SLSQP"
   # Gradients by differences of runs (the default). `derivatives: sensitivities` takes them
   # from one run per point instead (docs/optimization.md, "Derivatives of a flight from one
-  # run"): 34.17976 kg in 55 runs + 55 sensitivity runs, slower today (2.7 s against 0.34 s).
+  # run"): 34.17976 kg in 56 runs + 56 sensitivity runs, slower today (2.0 s against 0.33 s).
   # `simspace optimize ... --set solver.derivatives=sensitivities` tries it without editing.
   derivatives: finite_differences
   minimiser: bfgs
