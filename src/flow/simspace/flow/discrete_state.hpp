@@ -31,7 +31,7 @@ class DiscreteState {
   /// a cross-fed engine draws on another stage's) attached. Inline: the propulsion block asks
   /// it of every motor at every evaluation.
   bool burning(const vehicle::Vehicle& vehicle, std::size_t i) const {
-    return !std::isnan(ignition_time_s_.at(i)) && cut_off_.at(i) == 0 &&
+    return !std::isnan(ignition_time_s(i)) && !cut_off(i) &&
            attached_.stage(vehicle.motor_stage(i)) && attached_.stage(vehicle.motor_tank(i));
   }
   std::size_t phase() const noexcept { return phase_; }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <span>
+#include <string>
 
 #include "simspace/core/error.hpp"
 
@@ -212,6 +213,17 @@ void differences_tangent(const Block& block, double t, const RowVecX& dt, Worksp
   }
 }
 
+/// Checks that dt has the workspace's directions (InputError at `where` otherwise) and starts
+/// an evaluation: the instants' moves are made again for it.
+void begin_tangent(const std::string& where, const RowVecX& dt, TangentWorkspace& tangent) {
+  if (dt.size() != tangent.directions()) {
+    throw InputError(where, "the time's tangent has " + std::to_string(dt.size()) +
+                                " directions, the workspace's " +
+                                std::to_string(tangent.directions()));
+  }
+  tangent.scratch().moves_made = false;
+}
+
 /// block_tangent without the argument checks, with the instants' moves of the current
 /// sequence evaluation (Scratch::moves_made).
 void one_block_tangent(const Block& block, double t, const RowVecX& dt, Workspace& ws,
@@ -228,23 +240,13 @@ void one_block_tangent(const Block& block, double t, const RowVecX& dt, Workspac
 
 void block_tangent(const Block& block, double t, const RowVecX& dt, Workspace& ws,
                    TangentWorkspace& tangent, const TangentOptions& options) {
-  if (dt.size() != tangent.directions()) {
-    throw InputError(block.name(), "the time's tangent has " + std::to_string(dt.size()) +
-                                       " directions, the workspace's " +
-                                       std::to_string(tangent.directions()));
-  }
-  tangent.scratch().moves_made = false;
+  begin_tangent(block.name(), dt, tangent);
   one_block_tangent(block, t, dt, ws, tangent, options);
 }
 
 void run_tangent(const Sequence& sequence, double t, const RowVecX& dt, Workspace& ws,
                  TangentWorkspace& tangent, const TangentOptions& options) {
-  if (dt.size() != tangent.directions()) {
-    throw InputError("tangent", "the time's tangent has " + std::to_string(dt.size()) +
-                                    " directions, the workspace's " +
-                                    std::to_string(tangent.directions()));
-  }
-  tangent.scratch().moves_made = false;
+  begin_tangent("tangent", dt, tangent);
   for (const Block* block : sequence.blocks()) one_block_tangent(*block, t, dt, ws, tangent, options);
 }
 

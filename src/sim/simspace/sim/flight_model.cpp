@@ -111,9 +111,7 @@ void FlightSystem::set_phase(const PhaseComputation* phase, double phase_start_s
   if (phase) ws_.set_discrete(phase->discrete());
   phase_start_s_ = phase_start_s;
   memo_valid_ = false;
-  // A later phase's computation may be made at the address of one destroyed: forget the
-  // subset, whose blocks belonged to it.
-  output_blocks_ = OutputBlocks{};
+  output_blocks_ = OutputBlocks{};  // its blocks belong to the phase before
   // The slots check_finite scans: what the phase's blocks write, less the variables that may
   // be undefined, adjacent slots merged.
   finite_slots_.clear();
@@ -146,8 +144,7 @@ void FlightSystem::evaluate(double t, const VecX& x) {
     throw InputError("x", "expected a state of " + std::to_string(memo_x_.size()) +
                               " components, got " + std::to_string(x.size()));
   }
-  const std::uint64_t version = ws_.discrete().version();
-  if (memo_valid_ && t == memo_t_s_ && version == memo_version_ && x == memo_x_) return;
+  if (memo_holds(t, x)) return;
   memo_valid_ = false;  // stays so if the sequence throws part-way
   load(t, x);
   try {
@@ -167,45 +164,42 @@ void FlightSystem::evaluate(double t, const VecX& x) {
     }
   }
   memo_t_s_ = t;
-  memo_version_ = version;
+  memo_version_ = ws_.discrete().version();
   memo_x_ = x;  // same size: no allocation
   memo_valid_ = true;
 }
 
 void FlightSystem::evaluate_outputs(double t, const VecX& x, std::span<const VarId> outputs) {
   if (!phase_) throw NumericalError("flight system evaluated before a phase was set");
-  const std::uint64_t version = ws_.discrete().version();
-  if (memo_valid_ && t == memo_t_s_ && version == memo_version_ && x == memo_x_) return;
+  if (memo_holds(t, x)) return;
   OutputBlocks& ob = output_blocks_;
-  if (ob.phase == nullptr || !std::equal(ob.outputs.begin(), ob.outputs.end(), outputs.begin(),
-                                        outputs.end())) {
-    ob.phase = phase_;  // set_phase resets it
+  if (!std::equal(ob.outputs.begin(), ob.outputs.end(), outputs.begin(), outputs.end())) {
     ob.outputs.assign(outputs.begin(), outputs.end());
     ob.blocks = phase_->sequence().blocks_for(outputs);
   }
   memo_valid_ = false;
   load(t, x);
-  const VariableRegistry& reg = model_.registry();
-  try {
-    for (const Block* block : ob.blocks) {
+  for (const Block* block : ob.blocks) {
+    try {
       block->evaluate(t, ws_);
-      for (VarId id : block->writes()) {
-        if (reg.may_be_undefined(id)) continue;
-        const std::span<const double> v = ws_.view(id);
-        if (!std::all_of(v.begin(), v.end(), [](double d) { return std::isfinite(d); })) {
-          throw NumericalError("non-finite output");  // reported below, with its origin
-        }
-      }
+    } catch (const NumericalError&) {
+      full_sample(t, x);
+      return;
+    } catch (const env::OutOfRange&) {
+      full_sample(t, x);
+      return;
     }
-  } catch (const NumericalError&) {
-    full_sample(t, x);
-  } catch (const env::OutOfRange&) {
-    full_sample(t, x);
+    require_finite_outputs(*block, t);
   }
 }
 
+bool FlightSystem::memo_holds(double t, const VecX& x) const {
+  return memo_valid_ && t == memo_t_s_ && ws_.discrete().version() == memo_version_ &&
+         x == memo_x_;
+}
+
 void FlightSystem::full_sample(double t, const VecX& x) {
-  // The whole sequence: its checks throw naming the variable, the block and its keys.
+  // The whole sequence: its diagnosis throws naming the variable, the block and its keys.
   evaluate(t, x);
   check_finite(t);
 }

@@ -118,10 +118,11 @@ class FlightSystem final : public ode::System {
   /// phase is set and InputError when x does not have dimension() components.
   void evaluate(double t, const VecX& x);
   /// Computes `outputs` only at (t, x): runs the blocks they need (Sequence::blocks_for) and
-  /// checks what those blocks wrote as check_finite does. The outputs then hold evaluate's
-  /// values, bit for bit; other variables may be stale, so the memo is forgotten (unless it
-  /// already held (t, x), when nothing runs). For samples that read a few variables between
-  /// the integrator's points (an optimiser's dynamic pressure on the output grid).
+  /// checks what each wrote as check_finite does (require_finite_outputs). The outputs then
+  /// hold evaluate's values, bit for bit; other variables may be stale, so the memo is
+  /// forgotten (unless it already held (t, x), when nothing runs). A block that throws is
+  /// diagnosed as evaluate does. For samples that read a few variables between the
+  /// integrator's points (an optimiser's dynamic pressure on the output grid).
   void evaluate_outputs(double t, const VecX& x, std::span<const VarId> outputs);
   /// Sets the phase whose sequence evaluate runs; forgets the memo.
   void set_phase(const PhaseComputation* phase, double phase_start_s);
@@ -138,7 +139,9 @@ class FlightSystem final : public ode::System {
 
  private:
   void load(double t, const VecX& x);
-  /// evaluate and check_finite at (t, x): where a subset of evaluate_outputs failed.
+  /// Whether the workspace holds the evaluation at (t, x) and the current discrete state.
+  bool memo_holds(double t, const VecX& x) const;
+  /// evaluate and check_finite at (t, x): where a block of evaluate_outputs threw.
   void full_sample(double t, const VecX& x);
   /// The slow path of check_finite: finds and reports the first non-finite value.
   [[noreturn]] void report_non_finite(double t_s) const;
@@ -177,9 +180,9 @@ class FlightSystem final : public ode::System {
   /// (offset, size) of the workspace slots check_finite scans, set with the phase.
   std::vector<std::pair<std::size_t, std::size_t>> finite_slots_;
   /// evaluate_outputs' last subset: the outputs it was asked for and their blocks, in the
-  /// current phase (set_phase forgets it).
+  /// current phase (set_phase forgets it: a later phase may even be made at the address of
+  /// the one destroyed).
   struct OutputBlocks {
-    const PhaseComputation* phase = nullptr;
     std::vector<VarId> outputs;
     std::vector<const Block*> blocks;
   };

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "simspace/analysis/orbital_elements.hpp"
 #include "simspace/core/constants.hpp"
@@ -300,25 +301,30 @@ std::vector<double> sample_columns(FlightSystem& system, const DiscreteState& di
   const FlightVariables& v = system.model().vars();
   std::vector<double> row(k_columns.size(), std::numeric_limits<double>::quiet_NaN());
   row[0] = t;
+  // Each column's variable (qbar for q_alpha, whose second factor is alpha_total) and the
+  // variables to compute, looked up once.
+  std::array<std::pair<std::size_t, VarId>, k_max_direct_columns> wanted;
   std::array<VarId, 2 * k_max_direct_columns> ids;
-  std::size_t n = 0;
+  std::size_t n_columns = 0, n = 0;
   for (const std::size_t c : columns) {
     const std::string_view name = k_columns.at(c).name;
     if (name == "t") continue;
     const bool q_alpha = name == "q_alpha";  // qbar times alpha_total, both flight variables
     const VarId id = q_alpha ? v.qbar : direct_variable(v, name);
-    if (id == VarId{} || n + 2 > ids.size()) return sample_trajectory(system, discrete, t, x);
+    if (id == VarId{} || n_columns == wanted.size()) {
+      return sample_trajectory(system, discrete, t, x);
+    }
+    wanted[n_columns++] = {c, id};
     ids[n++] = id;
     if (q_alpha) ids[n++] = v.alpha_total;
   }
   if (n == 0) return row;
   system.evaluate_outputs(t, x, std::span<const VarId>(ids.data(), n));
   const Workspace& ws = system.workspace();
-  for (const std::size_t c : columns) {
-    const std::string_view name = k_columns.at(c).name;
-    if (name == "t") continue;
-    row[c] = name == "q_alpha" ? ws.scalar(v.qbar) * ws.scalar(v.alpha_total)
-                               : ws.scalar(direct_variable(v, name));
+  for (std::size_t k = 0; k < n_columns; ++k) {
+    const auto [c, id] = wanted[k];
+    row[c] = k_columns[c].name == "q_alpha" ? ws.scalar(v.qbar) * ws.scalar(v.alpha_total)
+                                            : ws.scalar(id);
   }
   return row;
 }
